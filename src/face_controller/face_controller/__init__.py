@@ -1,0 +1,1 @@
+"""FACS Action Units to facial muscle activations: training data, network, evaluation."""

@@ -1,0 +1,1 @@
+"""Thin rclpy adapters around the face_controller core modules."""

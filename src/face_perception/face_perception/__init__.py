@@ -1,0 +1,1 @@
+"""Frame sources, AU and head-pose extraction from faces (MediaPipe FaceLandmarker)."""

@@ -1,0 +1,1 @@
+"""Thin rclpy adapters around the face_perception core modules."""

@@ -1,0 +1,1 @@
+"""Muscle-driven layered-skin face model, jaw and eyes, and its offscreen renderer."""

@@ -1,0 +1,1 @@
+"""neuroface: shared helpers (paths, assets, config) and the `neuroface` command line."""

@@ -1,0 +1,48 @@
+"""The `neuroface` command line: one program, one subcommand per offline job.
+
+Each subcommand lives in a module exposing `add_arguments(parser)` and `run(args)`; modules import
+their heavy dependencies inside `run`, so `neuroface --help` stays fast.
+"""
+import argparse
+import importlib
+import sys
+
+# name -> (module, one-line help)
+COMMANDS = {
+    'demo': ('neuroface.commands.demo', 'run the main job on the default input (a real face video)'),
+    'extract': ('face_perception.extract_command', 'extract AUs and head pose to an OpenFace-style CSV'),
+    'fetch-assets': ('neuroface.commands.fetch_assets', 'download and sha256-check models and test media'),
+}
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog='neuroface',
+        description='Transfer facial expressions and head movements onto a biomechanical face-head-neck model.')
+    sub = parser.add_subparsers(dest='command', metavar='COMMAND')
+    for name, (module_name, help_text) in sorted(COMMANDS.items()):
+        module = importlib.import_module(module_name)
+        command_parser = sub.add_parser(name, help=help_text, description=(module.__doc__ or help_text).strip())
+        module.add_arguments(command_parser)
+        command_parser.set_defaults(_module=module)
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 0
+    try:
+        return args._module.run(args) or 0
+    except KeyboardInterrupt:
+        print('neuroface: interrupted', file=sys.stderr)
+        return 130
+    except (FileNotFoundError, ValueError, RuntimeError) as error:
+        print(f'neuroface {args.command}: error: {error}', file=sys.stderr)
+        return 2
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Subcommands of the `neuroface` program that belong to no single package."""
