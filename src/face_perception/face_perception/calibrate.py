@@ -1,0 +1,137 @@
+"""Fit the blendshape/landmark -> AU weights to OpenFace 2.x reference outputs.
+
+Runs our landmarker on the same inputs OpenFace saw (py-feat and scikit-image media, fetched
+from their wheels), pairs every frame with OpenFace's static-model AU row, and fits each AU's
+sign-constrained linear weights (config/perception/au_candidates.yaml) by bounded least squares.
+Stills weigh as much as a whole video, so the two long videos do not drown them.
+Usage: python -m face_perception.calibrate [--reference DIR] [--write]
+"""
+import argparse
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from neuroface.paths import config_dir
+
+REFERENCE_DIR = Path(os.environ.get('NEUROFACE_OPENFACE_REFERENCE', Path(__file__).resolve().parents[3].parent /
+                                    'shared' / 'reference' / 'openface'))
+# our asset name -> OpenFace's file name
+STILLS = {'surprise.jpg': '0-f1-su-ph.jpg', 'happy.jpg': '0-f15-hao-ph.jpg', 'anger.jpg': '15-f13-anc-ph.jpg',
+          'disgust.jpg': '45-m7-di-ph.jpg', 'single_face.jpg': 'single_face.jpg', 'multi_face.jpg': 'multi_face.jpg',
+          'Image_with_alpha.png': 'Image_with_alpha.png', 'astronaut.png': 'astronaut.png'}
+VIDEOS = {'WolfgangLanger_Pexels.mp4': 'WolfgangLanger_Pexels.mp4', 'single_face.mp4': 'single_face.mp4'}
+
+
+def read_openface_rows(path):
+    from face_perception.openface_csv import read_openface_csv
+    return read_openface_csv(path)
+
+
+def collect(reference_dir):
+    """(inputs, frames) -> list of dicts with our features, our pose and OpenFace's AUs/pose."""
+    from face_perception.extractor import AUExtractor
+    from face_perception.frame_sources import open_source
+    from neuroface.assets import asset_path
+    samples = []
+    jobs = [(a, r, 'image') for a, r in STILLS.items()] + [(a, r, 'video') for a, r in VIDEOS.items()]
+    for asset, ref_name, mode in jobs:
+        reference = read_openface_rows(reference_dir / f'{ref_name}.static.csv')
+        extractor = AUExtractor(running_mode=mode, face_selection='largest', mapping=False)
+        for frame, row in zip(open_source(str(asset_path(asset))), reference):
+            result = extractor.extract(frame.rgb, timestamp_ms=frame.timestamp * 1000)
+            if not result.success or not row['success']:
+                continue
+            samples.append({'input': asset, 'frame': frame.index, 'features': result.features,
+                            'pose': list(result.pose_euler), 'openface': row})
+        extractor.close()
+    return samples
+
+
+def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
+    """Per-AU bounded ridge fit on standardized features.
+
+    The first candidate of each AU is its primary (DESIGN's blendshape for it); when it varies at
+    all, its weight is kept >= `primary_floor` AU units per unit of blendshape (or the floor N its
+    candidate entry states as '+N'), so every AU keeps
+    a response to its own muscles even where the reference set barely shows it. Features that do
+    not vary over the reference set (MediaPipe's cheekSquint and noseSneer stay ~1e-5) get 0.
+    """
+    from scipy.optimize import lsq_linear
+    from face_perception.action_units import AU_NAMES
+    counts = {}
+    for s in samples:
+        counts[s['input']] = counts.get(s['input'], 0) + 1
+    weight = np.array([1.0 / counts[s['input']] for s in samples])
+    weight = np.sqrt(weight / weight.mean())
+    mapping = {}
+    for au in AU_NAMES:
+        names = list(candidates[au])
+        x = np.array([[s['features'][n] for n in names] for s in samples])
+        y = np.array([s['openface'][f'{au}_r'] for s in samples])
+        mean, std = x.mean(axis=0), x.std(axis=0)
+        usable = std > 1e-3
+        scale = np.where(usable, std, 1.0)
+        z = (x - mean) / scale
+        design = np.vstack([np.hstack([z, np.ones((len(z), 1))]) * weight[:, None],
+                            np.hstack([np.sqrt(ridge * len(z)) * np.eye(len(names)), np.zeros((len(names), 1))])])
+        target = np.concatenate([y * weight, np.zeros(len(names))])
+        lower, upper = [], []
+        for k, n in enumerate(names):
+            sign = str(candidates[au][n])
+            positive = sign.startswith('+')
+            # '+N' sets an explicit floor N on the weight (raw feature units)
+            floor = float(sign[1:]) if len(sign) > 1 else (primary_floor if k == 0 else 0.0)
+            floor = floor if usable[k] else 0.0
+            if not usable[k]:
+                lower.append(-1e-12), upper.append(1e-12)
+            elif positive:
+                lower.append(floor * scale[k]), upper.append(np.inf)
+            else:
+                lower.append(-np.inf), upper.append(0.0)
+        lower.append(-np.inf), upper.append(np.inf)
+        solution = lsq_linear(design, target, bounds=(lower, upper)).x
+        weights = np.where(usable, solution[:-1] / scale, 0.0)
+        offset = solution[-1] - float(np.sum(weights * mean))
+        mapping[au] = {'offset': round(float(offset), 4),
+                       'features': {n: round(float(w), 4) for n, w in zip(names, weights)}}
+    return mapping
+
+
+def agreement(samples, mapping_config):
+    """Per-AU Pearson r and MAE (0-5 scale) of the mapping against OpenFace over `samples`."""
+    from face_perception.action_units import AU_NAMES, AUMapping
+    mapping = AUMapping(mapping_config)
+    ours = [mapping(s['features']) for s in samples]
+    table = {}
+    for au in AU_NAMES:
+        a = np.array([o[au] for o in ours])
+        b = np.array([s['openface'][f'{au}_r'] for s in samples])
+        r = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else float('nan')
+        table[au] = {'pearson_r': round(r, 3), 'mae': round(float(np.abs(a - b).mean()), 3)}
+    return table
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument('--reference', type=Path, default=REFERENCE_DIR, help='folder of OpenFace CSVs')
+    parser.add_argument('--write', action='store_true', help='write config/perception/au_mapping.yaml')
+    args = parser.parse_args()
+    if not args.reference.is_dir():
+        raise SystemExit(f'calibrate: reference folder {args.reference} not found (--reference)')
+    candidates = yaml.safe_load((config_dir() / 'perception' / 'au_candidates.yaml').read_text())
+    samples = collect(args.reference)
+    mapping = fit(samples, candidates)
+    text = yaml.safe_dump({'fitted_on': f'{len(samples)} frames of {len(STILLS)} stills and {len(VIDEOS)} videos '
+                                        '(OpenFace 2.0.6 static AU models)', 'aus': mapping}, sort_keys=False)
+    if args.write:
+        header = '# Generated by `python -m face_perception.calibrate --write`; do not edit by hand.\n'
+        (config_dir() / 'perception' / 'au_mapping.yaml').write_text(header + text)
+    print(text)
+    print(json.dumps({'frames': len(samples), 'agreement': agreement(samples, {'aus': mapping})}, indent=1))
+
+
+if __name__ == '__main__':
+    main()

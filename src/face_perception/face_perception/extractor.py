@@ -1,0 +1,88 @@
+"""AU extraction for one frame: detect faces, pick one, map blendshapes + geometry to 17 AUs and head pose."""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from face_perception.action_units import AU_NAMES, AUMapping, au_features
+from face_perception.head_pose import euler_xyz, quaternion_from_rotation, rotation_from_transform, translation_mm
+from face_perception.landmarker import FaceLandmarker
+
+FACE_SELECTIONS = ('largest', 'central', 'first')
+
+
+@dataclass
+class FaceResult:
+    success: bool
+    confidence: float = 0.0
+    aus: dict = field(default_factory=lambda: {au: 0.0 for au in AU_NAMES})
+    pose_euler: tuple = (0.0, 0.0, 0.0)          # OpenFace pose_Rx, pose_Ry, pose_Rz (rad)
+    pose_quaternion: tuple = (0.0, 0.0, 0.0, 1.0)  # x, y, z, w (camera frame, OpenCV axes)
+    translation_mm: tuple = (0.0, 0.0, 0.0)
+    landmarks: np.ndarray = None                 # (478, 2) pixels
+    features: dict = None
+    faces_found: int = 0
+    reason: str = ''
+
+    def au_vector(self):
+        return np.array([self.aus[a] for a in AU_NAMES])
+
+
+def check_frame(rgb):
+    """Reject what MediaPipe would crash on, with a message that says what was expected."""
+    if not isinstance(rgb, np.ndarray):
+        return f'frame is {type(rgb).__name__}, expected a numpy array'
+    if rgb.ndim != 3 or rgb.shape[2] != 3:
+        return f'frame shape {rgb.shape}, expected HxWx3'
+    if rgb.dtype != np.uint8:
+        return f'frame dtype {rgb.dtype}, expected uint8'
+    if rgb.shape[0] < 32 or rgb.shape[1] < 32:
+        return f'frame {rgb.shape[1]}x{rgb.shape[0]} is smaller than 32x32'
+    return ''
+
+
+class AUExtractor:
+    """Frame in, FaceResult out. running_mode 'video' for streams, 'image' for stills."""
+
+    def __init__(self, running_mode='image', face_selection='largest', max_faces=4, mapping=None, model_path=None):
+        if face_selection not in FACE_SELECTIONS:
+            raise ValueError(f'face_selection must be one of {FACE_SELECTIONS}, got {face_selection!r}')
+        self.face_selection = face_selection
+        self.landmarker = FaceLandmarker(running_mode, max_faces=max_faces, model_path=model_path)
+        self.mapping = mapping if mapping is not None else AUMapping()
+
+    def _pick(self, faces, width, height):
+        if self.face_selection == 'first' or len(faces) == 1:
+            return faces[0]
+        if self.face_selection == 'largest':
+            return max(faces, key=lambda f: (f.box()[2] - f.box()[0]) * (f.box()[3] - f.box()[1]))
+        centre = np.array([width / 2, height / 2])
+        return min(faces, key=lambda f: np.linalg.norm(f.pixel_landmarks().mean(axis=0) - centre))
+
+    def extract(self, rgb, timestamp_ms=None):
+        problem = check_frame(rgb)
+        if problem:
+            return FaceResult(False, reason=problem)
+        faces = self.landmarker.detect(rgb, timestamp_ms)
+        if not faces:
+            return FaceResult(False, reason='no face detected')
+        face = self._pick(faces, rgb.shape[1], rgb.shape[0])
+        rotation = rotation_from_transform(face.transform)
+        features = au_features(face, rotation)
+        aus = self.mapping(features) if self.mapping else {au: 0.0 for au in AU_NAMES}
+        # MediaPipe gives no per-face score after tracking; a face whose landmarks leave the frame is less certain.
+        inside = np.mean((face.landmarks[:, 0] >= 0) & (face.landmarks[:, 0] <= 1) &
+                         (face.landmarks[:, 1] >= 0) & (face.landmarks[:, 1] <= 1))
+        return FaceResult(True, confidence=round(float(inside), 3), aus=aus,
+                          pose_euler=tuple(euler_xyz(rotation)),
+                          pose_quaternion=tuple(quaternion_from_rotation(rotation)),
+                          translation_mm=tuple(translation_mm(face.transform)),
+                          landmarks=face.pixel_landmarks(), features=features, faces_found=len(faces))
+
+    def close(self):
+        self.landmarker.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

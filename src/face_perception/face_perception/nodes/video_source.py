@@ -1,0 +1,71 @@
+"""video_source: publishes frames of a webcam, video, image folder or image as sensor_msgs/Image."""
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import Image
+
+from face_perception.frame_sources import FrameSourceError, open_source
+from neuroface.ros_messages import rgb_to_image
+
+
+class VideoSource(Node):
+
+    def __init__(self):
+        super().__init__('video_source')
+        self.declare_parameter('source', '0')             # camera index, camera:N, video, folder or image
+        self.declare_parameter('fps', 0.0)                # 0: the input's native rate
+        self.declare_parameter('loop', False)
+        self.declare_parameter('frame_id', 'camera')
+        self.declare_parameter('shutdown_on_end', False)  # end the process when the input ends
+        self.publisher = self.create_publisher(Image, 'camera/image_raw', qos_profile_sensor_data)
+
+        source = self.get_parameter('source').value
+        fps = self.get_parameter('fps').value
+        if fps < 0:
+            raise ValueError(f'parameter fps must be >= 0 (0 = native rate), got {fps}')
+        self.source = open_source(source, fps=fps or None, loop=self.get_parameter('loop').value)
+        self.frames = iter(self.source)
+        self.frame_id = self.get_parameter('frame_id').value
+        self.published = 0
+        self.finished = False
+        self.timer = self.create_timer(1.0 / self.source.fps, self.timer_callback)
+        self.get_logger().info(f'publishing {source} at {self.source.fps:.2f} fps on {self.publisher.topic_name}')
+
+    def timer_callback(self):
+        try:
+            frame = next(self.frames)
+        except StopIteration:
+            self.timer.cancel()
+            self.finished = True
+            self.get_logger().info(f'end of input after {self.published} frames')
+            return
+        except FrameSourceError as error:
+            self.timer.cancel()
+            self.finished = True
+            self.get_logger().error(str(error))
+            return
+        self.publisher.publish(rgb_to_image(frame.rgb, self.get_clock().now().to_msg(), self.frame_id))
+        self.published += 1
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = VideoSource()
+    except (FrameSourceError, ValueError) as error:
+        print(f'video_source: {error}', flush=True)
+        rclpy.try_shutdown()
+        raise SystemExit(2)
+    try:
+        while rclpy.ok() and not (node.finished and node.get_parameter('shutdown_on_end').value):
+            rclpy.spin_once(node, timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
