@@ -1,0 +1,126 @@
+"""Self-generated training data: sample activations -> simulate -> render -> extract AUs -> store.
+
+Format (a folder):
+  metadata.json          seed, count, chunk size, versions, actuator and AU names, neutral AUs
+  chunks/chunk_NNNNN.npz one file per CHUNK samples, written atomically (temp file + rename):
+      index (n,) int       global sample index; sample i always uses rng([seed, i])
+      label (n,) str       expression (or 'neutral')
+      intensity (n,)       the sample's s
+      activations (n, 55)  52 muscles + jaw_rotation, jaw_slide, jaw_twist (ACTUATOR_NAMES order)
+      aus (n, 17)          AU intensities (0-5) extracted from the render; 0 where success is 0
+      pose (n, 3)          extracted head pose (rad)
+      success (n,) bool    a face was detected in the render
+Resuming skips complete chunks, so an interrupted run neither duplicates nor corrupts samples.
+"""
+import json
+import multiprocessing
+import platform
+from pathlib import Path
+
+import numpy as np
+
+CHUNK = 50
+
+
+def _chunk_path(folder, chunk):
+    return Path(folder) / 'chunks' / f'chunk_{chunk:05d}.npz'
+
+
+class _Worker:
+    """One per process: its own face model, GL context and extractor (one GL context per process)."""
+    pipeline = None
+
+    @classmethod
+    def init(cls, width, height):
+        from face_controller.face_pipeline import FacePipeline
+        cls.pipeline = FacePipeline(width, height)
+
+    @classmethod
+    def run_chunk(cls, job):
+        folder, chunk, seed, count, per_expression = job
+        from face_controller.expressions import ExpressionSampler
+        pipeline = cls.pipeline
+        sampler = ExpressionSampler(pipeline.actuator_names, pipeline.muscle_names)
+        start, stop = chunk * CHUNK, min((chunk + 1) * CHUNK, count)
+        rows = {k: [] for k in ('index', 'label', 'intensity', 'activations', 'aus', 'pose', 'success')}
+        for i in range(start, stop):
+            rng = np.random.default_rng([seed, i])
+            activation, s, label = sampler.sample(rng, sampler.label_of(i, per_expression))
+            result = pipeline.render_and_extract(activation)
+            for key, value in (('index', i), ('label', label), ('intensity', s), ('activations', activation),
+                               ('aus', result.au_vector()), ('pose', result.pose_euler),
+                               ('success', result.success)):
+                rows[key].append(value)
+        path = _chunk_path(folder, chunk)
+        partial = path.with_name(path.stem + '.part.npz')
+        np.savez(partial, **{k: np.array(v) for k, v in rows.items()})
+        partial.replace(path)
+        return chunk, stop - start, int(np.sum(rows['success']))
+
+
+def _versions():
+    import importlib.metadata as md
+    versions = {'python': platform.python_version()}
+    for name in ('mediapipe', 'numpy', 'neuroface', 'face_sim', 'face_perception', 'face_controller'):
+        try:
+            versions[name] = md.version(name)
+        except md.PackageNotFoundError:
+            versions[name] = None
+    return versions
+
+
+def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, progress=True):
+    """Fill `folder` up to `count` samples; returns a summary dict (counts, failures)."""
+    from tqdm import tqdm
+    from face_controller.expressions import EXPRESSIONS
+    folder = Path(folder)
+    (folder / 'chunks').mkdir(parents=True, exist_ok=True)
+    per_expression = int(np.ceil(count / len(EXPRESSIONS)))
+    meta_path = folder / 'metadata.json'
+    metadata = {'seed': seed, 'count': count, 'chunk': CHUNK, 'width': width, 'height': height,
+                'samples_per_expression': per_expression, 'format': 'neuroface-dataset-1'}
+    if meta_path.is_file():
+        old = json.loads(meta_path.read_text())
+        for key in ('seed', 'count', 'chunk', 'width', 'height'):
+            if old.get(key) != metadata[key]:
+                raise ValueError(f'{folder} holds a data set with {key}={old.get(key)}, asked for {metadata[key]}; '
+                                 'use another folder or the same settings to resume')
+    chunks = range(int(np.ceil(count / CHUNK)))
+    todo = [c for c in chunks if not _chunk_path(folder, c).is_file()]
+    from face_controller.face_pipeline import FacePipeline
+    probe = FacePipeline.describe()
+    metadata.update({'actuator_names': probe['actuator_names'], 'au_names': probe['au_names'],
+                     'versions': _versions(), 'expressions': list(EXPRESSIONS)})
+    meta_path.write_text(json.dumps(metadata, indent=1))
+    workers = workers or multiprocessing.cpu_count()
+    jobs = [(str(folder), c, seed, count, per_expression) for c in todo]
+    bar = tqdm(total=count, initial=count - sum(min(CHUNK, count - c * CHUNK) for c in todo), unit='sample',
+               disable=not progress, desc='generate')
+    if jobs:
+        context = multiprocessing.get_context('spawn')
+        with context.Pool(workers, initializer=_Worker.init, initargs=(width, height)) as pool:
+            for _, n, _ in pool.imap_unordered(_Worker.run_chunk, jobs):
+                bar.update(n)
+    bar.close()
+    data = load(folder)
+    summary = {'samples': int(len(data['index'])), 'detected': int(data['success'].sum()),
+               'not_detected': int((~data['success']).sum()), 'chunks_generated_now': len(todo)}
+    metadata['summary'] = summary
+    meta_path.write_text(json.dumps(metadata, indent=1))
+    return summary
+
+
+def load(folder):
+    """All chunks concatenated, sorted by sample index."""
+    folder = Path(folder)
+    paths = sorted((folder / 'chunks').glob('chunk_*[0-9].npz'))
+    if not paths:
+        raise FileNotFoundError(f'{folder}: no data chunks (run `neuroface generate {folder}`)')
+    parts = [dict(np.load(p, allow_pickle=False)) for p in paths]
+    data = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    order = np.argsort(data['index'])
+    data = {k: v[order] for k, v in data.items()}
+    if len(np.unique(data['index'])) != len(data['index']):
+        raise ValueError(f'{folder}: duplicate sample indices in chunks')
+    data['success'] = data['success'].astype(bool)
+    return data

@@ -1,0 +1,31 @@
+"""activation vector -> simulated face -> rendered image -> AUs read back by our own extractor."""
+from face_perception.action_units import AU_NAMES
+from face_perception.extractor import AUExtractor
+
+
+class FacePipeline:
+    """One face model, one renderer (one GL context) and one IMAGE-mode extractor."""
+
+    def __init__(self, width=256, height=256):
+        from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
+        from face_sim.renderer import FaceRenderer
+        from face_sim.tissue import FaceModel
+        self.actuator_names, self.muscle_names = list(ACTUATOR_NAMES), list(MUSCLE_NAMES)
+        self.model = FaceModel()
+        self.renderer = FaceRenderer(width, height)
+        self.extractor = AUExtractor(running_mode='image')
+
+    @staticmethod
+    def describe():
+        from face_sim.muscles import ACTUATOR_NAMES
+        return {'actuator_names': list(ACTUATOR_NAMES), 'au_names': list(AU_NAMES)}
+
+    def render(self, activation, head_rotation=None):
+        self.model.settle(activation)
+        return self.renderer.render(self.model.skin, head_rotation=head_rotation)
+
+    def render_and_extract(self, activation, head_rotation=None):
+        return self.extractor.extract(self.render(activation, head_rotation))
+
+    def close(self):
+        self.extractor.close()
