@@ -1,0 +1,49 @@
+# Layered skin (Lee, Terzopoulos & Waters 1995) over the canonical face mesh; lengths in cm.
+mesh:
+  subdivisions: 1          # 468 -> 1790 surface nodes; 3 layers -> 5370 free nodes (16110 DOF)
+layers:                    # depth of each layer below the epidermis, measured along the rest normal
+  dermal_fatty_depth: 0.15
+  fascia_depth: 0.45
+  skull_depth: 0.65
+  thin_near_holes_cm: 1.0  # within this distance of the eye / mouth openings the tissue thins ...
+  thin_min_factor: 0.35    # ... down to this fraction of its thickness (lids, lips)
+springs:                   # uni-axial spring constants c_j (A.5), force units per cm of stretch
+  epidermis: 6.0
+  epidermis_membrane: 6.0     # in-plane triangle strain term (projective dynamics) that resists inversion
+  dermal_fatty: 1.5
+  fascia: 3.0
+  epidermis_dermal: 4.0        # between layers, same node
+  epidermis_dermal_shear: 1.0  # between layers, node to neighbours' nodes
+  dermal_fascia: 3.0
+  dermal_fascia_shear: 0.8
+  fascia_skull: 1.6            # fascia to skull (SMAS attachment), same node
+  fascia_skull_shear: 0.4
+  lip_skull_factor: 0.35       # lips are held to the teeth loosely
+volume:
+  stiffness: 0.6               # volume-preservation force per unit relative volume change
+skull:
+  min_gap_fascia: 0.05         # non-penetration: nodes stay this far above the skull surface
+  min_gap_dermal: 0.12
+  min_gap_epidermis: 0.2
+solver:
+  iterations_per_frame: 4      # local/global iterations per video frame, warm-started
+  settle_iterations: 200       # for still images
+  settle_tolerance_cm: 2.0e-4
+  chebyshev_rho: 0.9           # spectral-radius estimate for the Chebyshev acceleration
+eyes:
+  radius: 1.15
+  lid_ellipse: [1.9, 1.15]     # semi-axes (x, y) of the lid region around each eye opening
+  lid_offset_y: 0.15           # the lid region is centred a little above the opening
+  gap: 0.06                    # lids stay this far outside the eyeball
+  iris_radius: 0.55
+  pupil_radius: 0.22
+  behind_margin: 0.12          # eyeball surface this far behind the lid margins
+jaw:
+  pivot: [0.0, 0.3, -3.5]      # temporomandibular axis (x) through this point
+  max_rotation_deg: 20.0       # jaw_rotation 0..1 -> 0..20 degrees open
+  max_slide_cm: 0.5            # jaw_slide 0..1 -> -0.5..+0.5 cm along z (0.5 neutral)
+  max_twist_deg: 6.0           # jaw_twist 0..1 -> -6..+6 degrees about y (0.5 neutral)
+  mouth_line_y: -4.3           # skull nodes below this line (rising laterally) ride on the jaw
+  ramus_slope: 1.0
+  ramus_start_x: 2.8
+  band_cm: 0.6

@@ -1,0 +1,509 @@
+"""The layered-skin face: epidermis, dermal-fatty and fascia node layers over a skull surface, uni-axial
+springs (A.5), muscle forces (A.6), volume preservation and skull non-penetration (Lee et al. 1995),
+a rigid jaw, and a quasi-static local/global solver with one factored matrix (Liu et al. 2013).
+
+Units: cm, head frame (x to the subject's left, y up, z forward).  `FaceModel.step(a)` advances one
+video frame warm-started from the last; `FaceModel.settle(a)` iterates to equilibrium.
+"""
+import numba
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from .mesh import (LEFT_EYE, LOWER_INNER_LIP, N_LANDMARKS, RIGHT_EYE, UPPER_INNER_LIP, INNER_LIPS,
+                   build_surface, vertex_normals)
+from .muscles import ACTUATOR_NAMES, N_MUSCLES, MuscleSet, load_muscle_config
+
+
+def load_tissue_config():
+    from neuroface.paths import load_config
+    return load_config('face/tissue.yaml')
+
+
+@numba.njit(cache=True)
+def _spring_rhs(x_all, spring_i, spring_j, stiffness, rest, n_free, rhs):
+    """Local step: project every spring onto its rest length, accumulate k * d into the right-hand side
+    (and k * x_j for springs to fixed skull nodes)."""
+    for s in range(len(spring_i)):
+        i = spring_i[s]
+        j = spring_j[s]
+        dx = x_all[i, 0] - x_all[j, 0]
+        dy = x_all[i, 1] - x_all[j, 1]
+        dz = x_all[i, 2] - x_all[j, 2]
+        length = np.sqrt(dx * dx + dy * dy + dz * dz)
+        f = stiffness[s] * rest[s] / max(length, 1e-9)
+        rhs[i, 0] += f * dx
+        rhs[i, 1] += f * dy
+        rhs[i, 2] += f * dz
+        if j < n_free:
+            rhs[j, 0] -= f * dx
+            rhs[j, 1] -= f * dy
+            rhs[j, 2] -= f * dz
+        else:
+            k = stiffness[s]
+            rhs[i, 0] += k * x_all[j, 0]
+            rhs[i, 1] += k * x_all[j, 1]
+            rhs[i, 2] += k * x_all[j, 2]
+
+
+@numba.njit(cache=True)
+def _membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, rhs):
+    """Epidermis membrane term (projective dynamics triangle strain, Bouaziz et al. 2014): each
+    triangle's edges are projected onto the closest rotation of their rest shape in the plane normal to a
+    reference direction; the rotation is proper, so the target is never an inverted triangle."""
+    for t in range(len(triangles)):
+        a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+        n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
+        # tangent frame (t1, t2) perpendicular to the reference normal
+        if abs(n0) < 0.9:
+            t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
+        else:
+            t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
+        norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
+        t1x /= norm; t1y /= norm; t1z /= norm
+        t2x = n1 * t1z - n2 * t1y
+        t2y = n2 * t1x - n0 * t1z
+        t2z = n0 * t1y - n1 * t1x
+        e1 = x[b] - x[a]
+        e2 = x[c] - x[a]
+        # current edges in the tangent frame: 2 x 2 matrix [[u1, u2], [v1, v2]]
+        u1 = e1[0] * t1x + e1[1] * t1y + e1[2] * t1z
+        v1 = e1[0] * t2x + e1[1] * t2y + e1[2] * t2z
+        u2 = e2[0] * t1x + e2[1] * t1y + e2[2] * t1z
+        v2 = e2[0] * t2x + e2[1] * t2y + e2[2] * t2z
+        m = rest_2d_inv[t]
+        f00 = u1 * m[0, 0] + u2 * m[1, 0]
+        f01 = u1 * m[0, 1] + u2 * m[1, 1]
+        f10 = v1 * m[0, 0] + v2 * m[1, 0]
+        f11 = v1 * m[0, 1] + v2 * m[1, 1]
+        # closest proper 2D rotation to F
+        ang = np.arctan2(f10 - f01, f00 + f11)
+        co, si = np.cos(ang), np.sin(ang)
+        w = weight[t]
+        for k in range(3):
+            if k == 0:
+                i, j, ru, rv = a, b, rest_2d[t, 0, 0], rest_2d[t, 0, 1]
+            elif k == 1:
+                i, j, ru, rv = b, c, rest_2d[t, 1, 0], rest_2d[t, 1, 1]
+            else:
+                i, j, ru, rv = c, a, rest_2d[t, 2, 0], rest_2d[t, 2, 1]
+            du = co * ru - si * rv
+            dv = si * ru + co * rv
+            # edge target (x_j - x_i) = du * t1 + dv * t2 plus the current normal component
+            ex = x[j, 0] - x[i, 0]
+            ey = x[j, 1] - x[i, 1]
+            ez = x[j, 2] - x[i, 2]
+            hn = ex * n0 + ey * n1 + ez * n2
+            dx = du * t1x + dv * t2x + hn * n0
+            dy = du * t1y + dv * t2y + hn * n1
+            dz = du * t1z + dv * t2z + hn * n2
+            rhs[j, 0] += w * dx
+            rhs[j, 1] += w * dy
+            rhs[j, 2] += w * dz
+            rhs[i, 0] -= w * dx
+            rhs[i, 1] -= w * dy
+            rhs[i, 2] -= w * dz
+
+
+@numba.njit(cache=True)
+def _muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weights, fascia_offset, rhs):
+    for e in range(len(rows)):
+        m = rows[e]
+        a = activation[m]
+        if a <= 0.0:
+            continue
+        i = fascia_offset + nodes[e]
+        g = a * force[m] * weights[e]
+        dx = point[m, 0] - x[i, 0]
+        dy = point[m, 1] - x[i, 1]
+        dz = point[m, 2] - x[i, 2]
+        if kind[m] == 0:
+            norm = np.sqrt(dx * dx + dy * dy + dz * dz)
+            g /= max(norm, 1e-9)
+            rhs[i, 0] += g * dx
+            rhs[i, 1] += g * dy
+            rhs[i, 2] += g * dz
+        else:
+            # toward the centre (weighted per axis), saturating within `scale` of it so the
+            # explicit force stays Lipschitz and the fixed-point iteration stable
+            px = pull[m, 0] * dx
+            py = pull[m, 1] * dy
+            pz = pull[m, 2] * dz
+            g /= np.sqrt(px * px + py * py + pz * pz + scale[m] * scale[m])
+            rhs[i, 0] += g * px
+            rhs[i, 1] += g * py
+            rhs[i, 2] += g * pz
+
+
+@numba.njit(cache=True)
+def _volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
+    """Volume preservation: each prism (a surface triangle from epidermis down to fascia) whose volume
+    changed is pushed back along its normal, epidermis nodes one way and fascia nodes the other."""
+    fo = 2 * n_surface
+    for t in range(len(prisms)):
+        a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
+        e1 = x[b] - x[a]
+        e2 = x[c] - x[a]
+        nx = e1[1] * e2[2] - e1[2] * e2[1]
+        ny = e1[2] * e2[0] - e1[0] * e2[2]
+        nz = e1[0] * e2[1] - e1[1] * e2[0]
+        f1 = x[fo + b] - x[fo + a]
+        f2 = x[fo + c] - x[fo + a]
+        nx += f1[1] * f2[2] - f1[2] * f2[1]
+        ny += f1[2] * f2[0] - f1[0] * f2[2]
+        nz += f1[0] * f2[1] - f1[1] * f2[0]
+        hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
+        hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
+        hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
+        volume = 0.25 * (nx * hx + ny * hy + nz * hz)
+        norm = np.sqrt(nx * nx + ny * ny + nz * nz)
+        # relative volume change, bounded so a badly distorted prism cannot blow up
+        g = stiffness * min(max((rest_volume[t] - volume) / volume_scale[t], -1.0), 1.0) / max(norm, 1e-12) / 3.0
+        for v in (a, b, c):
+            rhs[v, 0] += g * nx
+            rhs[v, 1] += g * ny
+            rhs[v, 2] += g * nz
+            rhs[fo + v, 0] -= g * nx
+            rhs[fo + v, 1] -= g * ny
+            rhs[fo + v, 2] -= g * nz
+
+
+@numba.njit(cache=True)
+def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radius, eye_node, lid_side, eye_line,
+               n_surface):
+    """Skull non-penetration for every layer and eyeball non-penetration for the lids: a node below its
+    minimum height over the surface under it is lifted back to it along that surface's normal."""
+    for layer in range(3):
+        gap = min_gap[layer]
+        for i in range(n_surface):
+            v = layer * n_surface + i
+            if has_skull[i]:
+                h = ((x[v, 0] - skull[i, 0]) * skull_normal[i, 0] + (x[v, 1] - skull[i, 1]) * skull_normal[i, 1]
+                     + (x[v, 2] - skull[i, 2]) * skull_normal[i, 2])
+                if h < gap:
+                    for d in range(3):
+                        x[v, d] += (gap - h) * skull_normal[i, d]
+            e = eye_node[i]
+            if e >= 0:
+                r = eye_radius[e, layer]
+                dx = x[v, 0] - eye_centre[e, 0]
+                dy = x[v, 1] - eye_centre[e, 1]
+                dz = x[v, 2] - eye_centre[e, 2]
+                if lid_side[i] > 0 and x[v, 1] < eye_line[e]:
+                    x[v, 1] = eye_line[e]
+                elif lid_side[i] < 0 and x[v, 1] > eye_line[e]:
+                    x[v, 1] = eye_line[e]
+                dy = x[v, 1] - eye_centre[e, 1]
+                dist = np.sqrt(dx * dx + dy * dy + dz * dz)
+                if dist < r and dz > -0.5 * r:
+                    s = r / max(dist, 1e-9)
+                    x[v, 0] = eye_centre[e, 0] + dx * s
+                    x[v, 1] = eye_centre[e, 1] + dy * s
+                    x[v, 2] = eye_centre[e, 2] + dz * s
+
+
+def _smoothstep(t):
+    t = np.clip(t, 0.0, 1.0)
+    return t * t * (3 - 2 * t)
+
+
+def rotation_x(angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def rotation_y(angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+class FaceModel:
+    """The physical face.  Build once (a second or two), then `step(activation)` per frame."""
+
+    def __init__(self, tissue_config=None, muscle_config=None, bundle_path=None):
+        cfg = tissue_config or load_tissue_config()
+        self.config = cfg
+        surface = build_surface(cfg['mesh']['subdivisions'], bundle_path)
+        self.surface = surface
+        self.triangles = surface.triangles
+        n = len(surface.vertices)
+        self.n_surface = n
+        self.n_free = 3 * n
+        rest_skin = surface.vertices
+        normals = surface.normals
+        self._build_regions(rest_skin)
+
+        layers = cfg['layers']
+        thin = np.clip(self.hole_distance / layers['thin_near_holes_cm'], layers['thin_min_factor'], 1.0)
+        thin = np.minimum(thin, 1.0)
+        depth = lambda d: rest_skin - normals * (d * thin)[:, None]
+        self.rest = np.vstack([rest_skin, depth(layers['dermal_fatty_depth']), depth(layers['fascia_depth'])])
+        self.rest_skull = depth(layers['skull_depth'])
+        self.skull_normals = normals.copy()
+
+        self._build_springs(cfg['springs'])
+        self._build_jaw(cfg['jaw'])
+        self.muscles = MuscleSet(muscle_config or load_muscle_config(), self.rest[2 * n:], rest_skin, normals)
+        self.eye_constraint_radius = np.zeros((2, 3))
+        for e in range(2):
+            for layer in range(3):
+                pts = self.rest[layer * n:(layer + 1) * n][self.eye_node == e]
+                dist = np.linalg.norm(pts - self.eye_centres[e], axis=1)
+                wanted = self.eye_radius + self._eye_limits['gap'] * (3 - layer) / 3.0
+                self.eye_constraint_radius[e, layer] = min(wanted, dist.min() - 0.005)
+        self.prisms = self.triangles.astype(np.int64)
+        self.rest_volume = self._prism_volumes(self.rest)
+        typical = np.median(np.abs(self.rest_volume))
+        self.volume_scale = np.maximum(np.abs(self.rest_volume), 0.25 * typical)
+        self.checked_prisms = np.abs(self.rest_volume) > 0.25 * typical   # well-shaped at rest
+        self.volume_stiffness = float(cfg['volume']['stiffness'])
+        sk = cfg['skull']
+        self.min_gap = np.array([sk['min_gap_epidermis'], sk['min_gap_dermal'], sk['min_gap_fascia']]) * \
+            np.array([1.0, 1.0, 1.0])
+        # the gaps scale with local thickness, like the layers
+        self.min_gap_scale = thin
+        self.iterations_per_frame = int(cfg['solver']['iterations_per_frame'])
+        self.chebyshev_rho = float(cfg['solver']['chebyshev_rho'])
+        self.min_gap_now = self.min_gap * 0.5
+        self.x = self.rest.copy()
+        self.skull = self.rest_skull.copy()
+        self._x_all = np.vstack([self.x, self.skull])
+        self.last_activation = None
+
+    # -- construction ---------------------------------------------------------------------------
+    def _build_regions(self, rest):
+        n = self.n_surface
+        hole_points = rest[LEFT_EYE + RIGHT_EYE + INNER_LIPS]
+        dist = np.linalg.norm(rest[:, None, :] - hole_points[None, :, :], axis=2).min(axis=1)
+        self.hole_distance = dist
+        eyes = self.config['eyes']
+        self.eye_centres = np.zeros((2, 3))
+        self.eye_node = np.full(n, -1, dtype=np.int64)
+        self.lid_weight = np.zeros(n)
+        ax, ay = eyes['lid_ellipse']
+        for e, contour in enumerate((RIGHT_EYE, LEFT_EYE)):    # 0 = subject's right (x < 0)
+            pts = rest[contour]
+            centroid = pts.mean(axis=0)
+            radial = np.linalg.norm(pts[:, :2] - centroid[:2], axis=1).mean()
+            r = eyes['radius']
+            forward = np.array([0.12 * np.sign(centroid[0]), 0.0, 1.0])
+            forward /= np.linalg.norm(forward)
+            # the sphere passes `behind_margin` behind the margins
+            back = np.sqrt(max(r * r - radial * radial, 0.0)) - eyes['behind_margin']
+            self.eye_centres[e] = pts.mean(axis=0) - forward * back - np.array([0, 0, pts[:, 2].max() - centroid[2]]) * 0.5
+            d = np.sqrt(((rest[:, 0] - centroid[0]) / ax) ** 2 + ((rest[:, 1] - centroid[1] - eyes['lid_offset_y']) / ay) ** 2)
+            inside = (d < 1.0) & (rest[:, 2] > centroid[2] - 1.5)
+            self.eye_node[inside] = e
+            self.lid_weight = np.maximum(self.lid_weight, np.where(inside, 1.0 - _smoothstep((d - 0.55) / 0.45), 0.0))
+        self.eye_radius = float(eyes['radius'])
+        # where the lids meet when closed: the mid line between the upper and lower lid margins
+        self.eye_line = np.array([rest[[159, 145]].mean(axis=0)[1], rest[[386, 374]].mean(axis=0)[1]]) - 0.06
+        self.lid_side = np.where(self.eye_node >= 0, np.sign(rest[:, 1] - self.eye_line[np.maximum(self.eye_node, 0)]), 0).astype(np.int64)
+        # non-penetration radius per eye and layer: the lids' outside of the eyeball, but never more than
+        # the rest shape allows (so the rest state is feasible)
+        self._eye_limits = eyes
+        # lips: the region around the mouth opening, held loosely to the teeth
+        mouth_centre = rest[[13, 14]].mean(axis=0)
+        dm = np.sqrt(((rest[:, 0] - mouth_centre[0]) / 3.0) ** 2 + ((rest[:, 1] - mouth_centre[1]) / 1.4) ** 2)
+        self.lip_weight = 1.0 - _smoothstep((dm - 0.5) / 0.5)
+
+    def _build_springs(self, k):
+        n = self.n_surface
+        tri = self.triangles
+        edges = np.unique(np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1), axis=0)
+        self.edges = edges
+        si, sj, ks = [], [], []
+
+        def add(i, j, stiffness):
+            si.append(np.asarray(i)); sj.append(np.asarray(j)); ks.append(np.broadcast_to(stiffness, np.shape(i)).astype(float))
+
+        for layer, name in enumerate(('epidermis', 'dermal_fatty', 'fascia')):
+            add(edges[:, 0] + layer * n, edges[:, 1] + layer * n, k[name])
+        nodes = np.arange(n)
+        skull_base = 3 * n
+        lip = self.lip_weight
+        skull_k = 1.0 - (1.0 - k['lip_skull_factor']) * lip
+        skull_k = skull_k * (1.0 - self.lid_weight)   # lids float over the eyeball
+        for upper, lower, kv, kshear in ((0, n, k['epidermis_dermal'], k['epidermis_dermal_shear']),
+                                         (n, 2 * n, k['dermal_fascia'], k['dermal_fascia_shear']),
+                                         (2 * n, skull_base, k['fascia_skull'], k['fascia_skull_shear'])):
+            scale = skull_k if lower == skull_base else 1.0
+            add(nodes + upper, nodes + lower, kv * scale)
+            add(edges[:, 0] + upper, edges[:, 1] + lower, kshear * (scale[edges[:, 0]] if lower == skull_base else 1.0))
+            add(edges[:, 1] + upper, edges[:, 0] + lower, kshear * (scale[edges[:, 1]] if lower == skull_base else 1.0))
+        spring_i = np.concatenate(si).astype(np.int64)
+        spring_j = np.concatenate(sj).astype(np.int64)
+        stiffness = np.concatenate(ks)
+        keep = stiffness > 1e-9
+        self.spring_i, self.spring_j, self.stiffness = spring_i[keep], spring_j[keep], stiffness[keep]
+        rest_all = np.vstack([self.rest, self.rest_skull])
+        self.rest_length = np.linalg.norm(rest_all[self.spring_i] - rest_all[self.spring_j], axis=1)
+        # global matrix: sum_s k_s A_s^T A_s over free nodes (springs to the skull add to the diagonal)
+        nf = self.n_free
+        free_j = self.spring_j < nf
+        i, j, kk = self.spring_i, self.spring_j, self.stiffness
+        rows = np.concatenate([i, j[free_j], i[free_j], j[free_j]])
+        cols = np.concatenate([i, j[free_j], j[free_j], i[free_j]])
+        vals = np.concatenate([kk, kk[free_j], -kk[free_j], -kk[free_j]])
+        # epidermis membrane term: the same edge structure, one term per triangle edge
+        tri = self.triangles
+        ei = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]])
+        ej = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]])
+        self.membrane_weight = np.full(len(tri), float(k['epidermis_membrane']))
+        wm = np.tile(self.membrane_weight, 3)
+        rows = np.concatenate([rows, ei, ej, ei, ej])
+        cols = np.concatenate([cols, ei, ej, ej, ei])
+        vals = np.concatenate([vals, wm, wm, -wm, -wm])
+        rest = self.rest[:n]
+        normals = np.cross(rest[tri[:, 1]] - rest[tri[:, 0]], rest[tri[:, 2]] - rest[tri[:, 0]])
+        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+        self.rest_triangle_normals = normals
+        t1 = np.where(np.abs(normals[:, :1]) < 0.9, np.array([1.0, 0, 0]) - normals[:, :1] * normals,
+                      np.array([0, 1.0, 0]) - normals[:, 1:2] * normals)
+        t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+        t2 = np.cross(normals, t1)
+        edges3 = np.stack([rest[tri[:, 1]] - rest[tri[:, 0]], rest[tri[:, 2]] - rest[tri[:, 1]],
+                           rest[tri[:, 0]] - rest[tri[:, 2]]], axis=1)
+        self.rest_2d = np.stack([np.einsum('tkd,td->tk', edges3, t1), np.einsum('tkd,td->tk', edges3, t2)], axis=2)
+        dm = np.stack([[self.rest_2d[:, 0, 0], -self.rest_2d[:, 2, 0]], [self.rest_2d[:, 0, 1], -self.rest_2d[:, 2, 1]]])
+        dm = np.moveaxis(dm, [0, 1], [1, 2])     # T x 2 x 2, columns = rest edges e1, e2 in (t1, t2)
+        self.rest_2d_inv = np.linalg.inv(dm)
+        matrix = sp.csc_matrix((vals, (rows, cols)), shape=(nf, nf))
+        self.matrix = matrix
+        self.lu = splu(matrix, permc_spec='MMD_AT_PLUS_A', options=dict(SymmetricMode=True))
+
+    def _build_jaw(self, jaw):
+        rest = self.surface.vertices
+        x, y = rest[:, 0], rest[:, 1]
+        line = jaw['mouth_line_y'] + jaw['ramus_slope'] * np.maximum(np.abs(x) - jaw['ramus_start_x'], 0.0)
+        w = _smoothstep((line - y) / jaw['band_cm'] + 0.5)
+        near_mouth = self.lip_weight > 0.5
+        mouth_y = rest[[13, 14]].mean(axis=0)[1]
+        # lips: split at the mouth line, the split softening toward the corners where the lips join
+        soft = 0.12 + 0.6 * np.clip(np.abs(x) / 2.5, 0, 1) ** 4
+        w = np.where(near_mouth & (np.abs(x) < 2.6), _smoothstep((mouth_y - y) / soft + 0.5), w)
+        w[LOWER_INNER_LIP] = 1.0
+        w[UPPER_INNER_LIP] = 0.0
+        self.jaw_weight = w
+        self.jaw_pivot = np.asarray(jaw['pivot'], dtype=float)
+        self.jaw_cfg = jaw
+
+    def jaw_transform(self, rotation, slide, twist):
+        """(R, t) of the rigid jaw for jaw actuators in [0, 1] (slide and twist neutral at 0.5)."""
+        j = self.jaw_cfg
+        R = rotation_y(np.radians(j['max_twist_deg']) * (2 * twist - 1)) @ rotation_x(np.radians(j['max_rotation_deg']) * rotation)
+        t = self.jaw_pivot - R @ self.jaw_pivot + np.array([0.0, 0.0, j['max_slide_cm'] * (2 * slide - 1)])
+        return R, t
+
+    def _prism_volumes(self, x):
+        n = self.n_surface
+        t = self.prisms
+        e = np.cross(x[t[:, 1]] - x[t[:, 0]], x[t[:, 2]] - x[t[:, 0]])
+        f = np.cross(x[2 * n + t[:, 1]] - x[2 * n + t[:, 0]], x[2 * n + t[:, 2]] - x[2 * n + t[:, 0]])
+        h = (x[t].sum(axis=1) - x[2 * n + t].sum(axis=1)) / 3.0
+        return 0.25 * np.einsum('ij,ij->i', e + f, h)
+
+    # -- simulation -----------------------------------------------------------------------------
+    def _set_skull(self, activation):
+        R, t = self.jaw_transform(*activation[N_MUSCLES:N_MUSCLES + 3])
+        w = self.jaw_weight[:, None]
+        moved = self.rest_skull @ R.T + t
+        self.skull = (1 - w) * self.rest_skull + w * moved
+        self.skull_normal_now = (1 - w) * self.skull_normals + w * (self.skull_normals @ R.T)
+        self._jaw = (R, t)
+        wt = self.jaw_weight[self.triangles].mean(axis=1)[:, None]
+        ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
+        self.reference_normals = ref / np.linalg.norm(ref, axis=1, keepdims=True)
+
+    def _iterate(self, activation, iterations):
+        """Local/global iterations with Chebyshev semi-iterative acceleration (Wang 2015); the schedule
+        restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration."""
+        n = self.n_surface
+        x_all = self._x_all
+        x_all[self.n_free:] = self.skull
+        has_skull = self.lid_weight < 0.5
+        rho = self.chebyshev_rho
+        previous = self.x
+        omega = 1.0
+        change = 0.0
+        for k in range(iterations):
+            x_all[:self.n_free] = self.x
+            rhs = np.zeros((self.n_free, 3))
+            _spring_rhs(x_all, self.spring_i, self.spring_j, self.stiffness, self.rest_length, self.n_free, rhs)
+            _membrane_rhs(self.x, self.triangles, self.rest_2d_inv, self.rest_2d, self.reference_normals,
+                          self.membrane_weight, rhs)
+            m = self.muscles
+            _muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
+                        m.nodes, m.weights, 2 * n, rhs)
+            _volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
+            x_new = self.lu.solve(rhs)
+            if k >= 1:
+                omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
+                x_new = omega * (x_new - previous) + previous
+            _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
+                       self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
+            change = np.abs(x_new - self.x).max()
+            previous = self.x
+            self.x = x_new
+        return change
+
+    def step(self, activation, iterations=None):
+        """One video frame: a few local/global iterations from the previous state.  Returns epidermis N x 3."""
+        activation = self._check(activation)
+        self._set_skull(activation)
+        self._iterate(activation, iterations or self.iterations_per_frame)
+        self.last_activation = activation
+        return self.skin
+
+    def settle(self, activation, max_iterations=None, tolerance=None):
+        """Iterate to equilibrium (for still images); returns epidermis N x 3."""
+        activation = self._check(activation)
+        s = self.config['solver']
+        max_iterations = max_iterations or s['settle_iterations']
+        tolerance = tolerance or s['settle_tolerance_cm']
+        self._set_skull(activation)
+        for _ in range(0, max_iterations, 20):
+            if self._iterate(activation, 20) < tolerance:
+                break
+        self.last_activation = activation
+        return self.skin
+
+    def reset(self):
+        self.x = self.rest.copy()
+        self._set_skull(np.r_[np.zeros(N_MUSCLES), 0.0, 0.5, 0.5])
+
+    def _check(self, activation):
+        a = np.asarray(activation, dtype=np.float64)
+        if a.shape != (len(ACTUATOR_NAMES),):
+            raise ValueError(f'activation must have {len(ACTUATOR_NAMES)} entries (52 muscles + 3 jaw), got {a.shape}')
+        if not np.all(np.isfinite(a)):
+            raise ValueError('activation contains NaN or inf')
+        return np.clip(a, 0.0, 1.0)
+
+    @property
+    def skin(self):
+        return self.x[:self.n_surface]
+
+    @property
+    def rest_skin(self):
+        return self.rest[:self.n_surface]
+
+    @property
+    def jaw_pose(self):
+        return self._jaw
+
+    def landmarks(self):
+        """The 468 canonical-landmark positions of the current skin."""
+        return self.skin[:N_LANDMARKS]
+
+    def inverted_elements(self):
+        """Count of epidermis triangles flipped against their rest normal plus prisms turned inside out."""
+        t = self.triangles
+        x = self.skin
+        normals = np.cross(x[t[:, 1]] - x[t[:, 0]], x[t[:, 2]] - x[t[:, 0]])
+        r = self.rest_skin
+        rest_normals = np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
+        flipped = int(np.sum(np.einsum('ij,ij->i', normals, rest_normals) <= 0))
+        volume = self._prism_volumes(self.x)
+        inside_out = int(np.sum((volume * np.sign(self.rest_volume) <= 0) & self.checked_prisms))
+        return flipped + inside_out
