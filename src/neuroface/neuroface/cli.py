@@ -12,6 +12,9 @@ COMMANDS = {
     'demo': ('neuroface.commands.demo', 'run the main job on the default input (a real face video)'),
     'extract': ('face_perception.extract_command', 'extract AUs and head pose to an OpenFace-style CSV'),
     'fetch-assets': ('neuroface.commands.fetch_assets', 'download and sha256-check models and test media'),
+    'generate': ('face_controller.generate_command', 'generate (AUs, activations) training pairs from the face model'),
+    'train': ('face_controller.train_command', 'train the FACS -> muscle network on a generated data set'),
+    'evaluate': ('face_controller.evaluate_command', 'transfer error (source vs re-extracted AUs) on images/videos'),
 }
 
 

@@ -1,0 +1,61 @@
+"""Evaluate expression transfer (thesis Table 4.1) on images, folders or videos: per-AU and mean MSE
+between source AUs and AUs re-extracted from the rendered transfer (intensities / 5), with and
+without AU normalization and jaw; writes a source | transfer image grid per input set."""
+
+
+def add_arguments(parser):
+    parser.add_argument('inputs', nargs='+', help='images, folders or videos; each is one input set')
+    parser.add_argument('--weights', default=None, help='network weights (default: the shipped model)')
+    parser.add_argument('--json', action='store_true', help='print the report as one JSON object')
+    parser.add_argument('-o', '--output', default='out/evaluate', help='folder for the grids and report.json')
+    parser.add_argument('--max-frames', type=int, default=60, help='frames per video, evenly spaced (default 60)')
+
+
+def run(args):
+    import json
+    import sys
+    from pathlib import Path
+
+    import cv2
+    import numpy as np
+
+    from face_controller.evaluation import evaluate_set, side_by_side
+    from face_controller.face_pipeline import FacePipeline
+    from face_controller.network import ExpressionNetwork, default_weights_path
+    from face_perception.extract_command import extract_rows
+    from face_perception.frame_sources import open_source
+
+    network = ExpressionNetwork.load(args.weights or default_weights_path())
+    pipeline = FacePipeline(256, 256)
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    report = {}
+    for spec in args.inputs:
+        frames = [f.rgb for f in open_source(spec)]
+        _, results = extract_rows(spec, progress=False)
+        keep = [i for i, r in enumerate(results) if r.success]
+        if args.max_frames and len(keep) > args.max_frames:
+            keep = [keep[int(i)] for i in np.linspace(0, len(keep) - 1, args.max_frames).round()]
+        if not keep:
+            report[spec] = {'error': 'no face found in any frame'}
+            continue
+        source_aus = np.array([results[i].au_vector() for i in keep])
+        entry, activations = evaluate_set(source_aus, network, pipeline)
+        entry['source_frames'], entry['frames_with_face'] = len(results), sum(r.success for r in results)
+        renders = [pipeline.render(a) for a in activations['normalized_with_jaw']]
+        grid = side_by_side([frames[i] for i in keep], renders)
+        grid_path = out / f'{Path(spec).name}_grid.png'
+        cv2.imwrite(str(grid_path), grid[:, :, ::-1])
+        entry['grid'] = str(grid_path)
+        report[spec] = entry
+    means = [e['normalized_with_jaw']['mean_mse'] for e in report.values() if 'normalized_with_jaw' in e]
+    summary = {'inputs': report, 'overall_mean_mse_normalized_with_jaw':
+               round(float(np.mean(means)), 4) if means else None}
+    (out / 'report.json').write_text(json.dumps(summary, indent=1))
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for spec, entry in report.items():
+            line = ', '.join(f"{k}={v['mean_mse']}" for k, v in entry.items() if isinstance(v, dict) and 'mean_mse' in v)
+            print(f'{spec}: {line}', file=sys.stdout)
+        print(f'report: {out / "report.json"}')

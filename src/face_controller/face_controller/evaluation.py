@@ -1,0 +1,76 @@
+"""Transfer evaluation (thesis Table 4.1): AUs of the source vs AUs re-extracted from the rendered
+transfer, per-AU and mean MSE on intensities divided by 5, with and without per-AU normalization
+and with and without the jaw."""
+import numpy as np
+
+from face_perception.action_units import AU_NAMES
+from face_perception.normalization import normalize_set
+
+VARIANTS = {  # name -> (normalize AUs over the input set, drive the jaw)
+    'normalized_with_jaw': (True, True),
+    'normalized_without_jaw': (True, False),
+    'unnormalized_with_jaw': (False, True),
+    'unnormalized_without_jaw': (False, False),
+}
+
+
+def network_inputs(source_aus, network, normalize):
+    """Network inputs (0-5): normalized over the input's frames (thesis) or the training range."""
+    if normalize:
+        return normalize_set(source_aus)
+    return network.normalize(source_aus)
+
+
+def transfer_activations(source_aus, network, normalize, use_jaw):
+    activations = network.activations(network_inputs(source_aus, network, normalize))
+    if not use_jaw:
+        names = network.actuator_names
+        activations[:, names.index('jaw_rotation')] = 0.0
+        activations[:, names.index('jaw_slide')] = 0.5
+        activations[:, names.index('jaw_twist')] = 0.5
+    return activations
+
+
+def mse_table(source_aus, transferred_aus, normalize):
+    """Per-AU and mean MSE of intensities / 5; with `normalize` both sides are normalized first."""
+    a, b = np.asarray(source_aus), np.asarray(transferred_aus)
+    if normalize:
+        a, b = normalize_set(a), normalize_set(b)
+    per_au = ((a - b) / 5.0) ** 2
+    table = {au: round(float(v), 4) for au, v in zip(AU_NAMES, per_au.mean(axis=0))}
+    return {'mean_mse': round(float(per_au.mean()), 4), 'per_au_mse': table}
+
+
+def evaluate_set(source_aus, network, pipeline, variants=VARIANTS):
+    """Render the transfer of every source AU vector under each variant and score it."""
+    report, renders = {}, {}
+    for name, (normalize, use_jaw) in variants.items():
+        activations = transfer_activations(source_aus, network, normalize, use_jaw)
+        results = [pipeline.render_and_extract(a) for a in activations]
+        detected = np.array([r.success for r in results])
+        transferred = np.array([r.au_vector() for r in results])
+        scored = detected
+        entry = mse_table(source_aus[scored], transferred[scored], normalize) if scored.any() else {'mean_mse': None}
+        entry['frames'] = int(len(results))
+        entry['transfer_detected'] = int(detected.sum())
+        report[name] = entry
+        renders[name] = activations
+    return report, renders
+
+
+def side_by_side(sources, renders, height=256, max_columns=6):
+    """An image grid: the top row shows source frames, the bottom row their transfers."""
+    import cv2
+    picks = np.linspace(0, len(sources) - 1, min(max_columns, len(sources))).round().astype(int)
+    tiles = []
+    for i in picks:
+        src = sources[i]
+        scale = height / src.shape[0]
+        src = cv2.resize(src, (int(round(src.shape[1] * scale)), height))
+        dst = cv2.resize(renders[i], (height, height))
+        width = max(src.shape[1], dst.shape[1])
+        column = np.zeros((2 * height, width, 3), np.uint8)
+        column[:height, (width - src.shape[1]) // 2:(width - src.shape[1]) // 2 + src.shape[1]] = src
+        column[height:, (width - height) // 2:(width - height) // 2 + height] = dst
+        tiles.append(column)
+    return np.hstack(tiles)

@@ -1,0 +1,59 @@
+"""expression_controller: AUs (face/action_units) in, 52 muscle + jaw activations (face/muscle_activations) out."""
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+
+from face_controller.controller import ExpressionController
+from face_controller.network import ExpressionNetwork, default_weights_path
+from neuroface.ros_messages import named_vector, vector_values
+
+
+class ExpressionControllerNode(Node):
+
+    def __init__(self):
+        super().__init__('expression_controller')
+        self.declare_parameter('weights', str(default_weights_path()))
+        self.declare_parameter('normalize', True)
+        self.declare_parameter('normalize_warmup_frames', 30)
+        self.declare_parameter('hold_time', 0.5)    # s of success=0 before relaxing
+        self.declare_parameter('relax_time', 0.5)   # s to blend to neutral
+        network = ExpressionNetwork.load(self.get_parameter('weights').value)
+        self.controller = ExpressionController(
+            network, self.get_parameter('normalize').value, self.get_parameter('normalize_warmup_frames').value,
+            self.get_parameter('hold_time').value, self.get_parameter('relax_time').value)
+        self.au_names = network.au_names
+        self.publisher = self.create_publisher(JointState, 'face/muscle_activations', 10)
+        self.subscription = self.create_subscription(JointState, 'face/action_units', self.aus_callback, 10)
+
+    def aus_callback(self, msg):
+        time_s = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        try:
+            success = vector_values(msg, ['success'])[0] > 0.5
+            aus = vector_values(msg, self.au_names) if success else None
+        except KeyError as error:
+            self.get_logger().warn(f'face/action_units: {error}; treating as no face', throttle_duration_sec=2.0)
+            aus = None
+        activations = self.controller.update(aus, time_s)
+        self.publisher.publish(named_vector(self.controller.names, activations, msg.header.stamp))
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = ExpressionControllerNode()
+    except (FileNotFoundError, ValueError) as error:
+        print(f'expression_controller: {error}', flush=True)
+        rclpy.try_shutdown()
+        raise SystemExit(2)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
