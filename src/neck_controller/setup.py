@@ -10,6 +10,7 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
     ],
+    package_data={package_name: ['data/*.npz']},
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='neuroface maintainers',
@@ -18,7 +19,8 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-
+            'voluntary_controller = neck_controller.nodes.voluntary_controller:main',
+            'reflex_controller = neck_controller.nodes.reflex_controller:main',
         ],
     },
 )

@@ -124,3 +124,18 @@ class VoluntaryController:
         feedforward = np.clip(self.feedforward_fn(self.planned(time + 0.5 * period), q_now), 0.0, 1.0)
         self.posture_setpoint = q_now
         return e_now, edot, feedforward
+
+
+def build_voluntary_controller(controller_cfg=None, network=None):
+    """A configured, active VoluntaryController with its own copy of the model (for the node)."""
+    from neuroface.paths import load_config
+    from .model import build_model, load_spec
+    from .muscles import HillMuscles
+    cfg = controller_cfg or load_config('neck/controller.yaml')
+    spec = load_spec()
+    _, model = build_model(spec)
+    muscles = HillMuscles(spec, model)
+    controller = VoluntaryController()
+    controller.configure(model, muscles, spec.rotation_share, cfg['voluntary'], network=network)
+    controller.activate()
+    return controller, spec

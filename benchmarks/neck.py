@@ -1,0 +1,126 @@
+"""Neck benchmark: real-time factor of physics + Hill muscles + reflex at 4 kHz on one core, and
+step-response tracking over a fixed set of head targets; prints one JSON object, writes PNG plots.
+
+    python benchmarks/neck.py --json [--plots out/neck/]
+"""
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+
+os.environ.setdefault('NUMBA_NUM_THREADS', '1')
+os.environ.setdefault('OMP_NUM_THREADS', '1')
+
+TARGETS = {                      # name -> (yaw, pitch, roll) degrees
+    'yaw_+60': (60, 0, 0), 'yaw_-60': (-60, 0, 0),
+    'pitch_+40': (0, 40, 0), 'pitch_-40': (0, -40, 0),
+    'roll_+30': (0, 0, 30), 'roll_-30': (0, 0, -30),
+    'combo_30_-20_15': (30, -20, 15), 'combo_-45_25_-20': (-45, 25, -20),
+}
+
+
+def real_time_factor(runs, seconds):
+    """Median RTF of the 4 kHz loop without the 25 Hz voluntary controller, and with it."""
+    import numpy as np
+    from neck_controller.simulation import NeckSimulation
+    results = {}
+    for label, voluntary in (('reflex_loop', False), ('with_voluntary', True)):
+        sim = NeckSimulation(voluntary=voluntary)
+        if not voluntary:
+            sim.reflex.set_command(0.0, np.zeros(len(sim.muscles)), np.zeros(len(sim.muscles)),
+                                   np.full(len(sim.muscles), 0.05))
+        sim.step(400)                 # warm up (numba dispatch, caches)
+        factors = []
+        for _ in range(runs):
+            n = int(round(seconds / sim.dt))
+            t0 = time.perf_counter()
+            sim.step(n)
+            factors.append(seconds / (time.perf_counter() - t0))
+        results[label] = (statistics.median(factors), factors)
+    return results
+
+
+def plot_step(name, res, path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    import numpy as np
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw=dict(height_ratios=[1.2, 1]))
+    t = res['time']
+    for i, (axis, color) in enumerate(zip(('yaw', 'pitch', 'roll'), ('C0', 'C1', 'C2'))):
+        axes[0].plot(t, res['actual'][:, i], color=color, label=f'{axis} actual')
+        axes[0].plot([0, t[-1]], [res['target'][i]] * 2, color=color, ls='--', lw=1, label=f'{axis} target')
+    axes[0].set_ylabel('head angle (deg)')
+    axes[0].set_title(f'{name}: ss error {res["steady_state_error_deg"]:.2f} deg, settle {res["settling_time_s"]:.3f} s, '
+                      f'overshoot {res["overshoot_deg"]:.2f} deg')
+    axes[0].legend(ncol=3, fontsize=7)
+    acts = res['activation']
+    top = np.argsort(-acts.max(0))[:10]
+    for j in top:
+        axes[1].plot(t, acts[:, j], lw=1, label=res['muscle_names'][j])
+    axes[1].plot(t, acts.mean(1), color='k', lw=2, label='mean (72)')
+    axes[1].set_ylim(0, 1.02)
+    axes[1].set_ylabel('activation')
+    axes[1].set_xlabel('time since step (s, simulation)')
+    axes[1].legend(ncol=2, fontsize=6)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--json', action='store_true', help='print one JSON object (the default output anyway)')
+    parser.add_argument('--plots', default='out/neck/', help='folder for the step-response PNGs')
+    parser.add_argument('--runs', type=int, default=5, help='timing runs for the median real-time factor')
+    parser.add_argument('--seconds', type=float, default=1.0, help='simulated seconds per timing run')
+    args = parser.parse_args(argv)
+    try:
+        import numba
+        numba.set_num_threads(1)
+    except Exception:
+        pass
+    from neck_controller.evaluation import gravity_hold, push_response, step_response
+
+    rtf = real_time_factor(args.runs, args.seconds)
+    os.makedirs(args.plots, exist_ok=True)
+    tracking, plots = {}, []
+    for name, target in TARGETS.items():
+        res = step_response(target)
+        path = os.path.join(args.plots, f'step_{name}.png')
+        plot_step(name, res, path)
+        plots.append(path)
+        tracking[name] = {'target_deg': list(target), 'steady_state_error_deg': round(res['steady_state_error_deg'], 3),
+                          'settling_time_s': res['settling_time_s'], 'overshoot_deg': round(res['overshoot_deg'], 3),
+                          'activation_range': [round(res['min_activation'], 3), round(res['max_activation'], 3)],
+                          'finite': res['finite']}
+    hold = gravity_hold()
+    push = push_response()
+    out = {
+        'benchmark': 'neck',
+        'physics_rate_hz': 4000,
+        'muscles': len(step_response.__globals__['NeckSimulation']().muscles),
+        'dof': 24,
+        'real_time_factor_physics_muscles_reflex': round(rtf['reflex_loop'][0], 2),
+        'real_time_factor_runs': [round(f, 2) for f in rtf['reflex_loop'][1]],
+        'real_time_factor_with_voluntary_25hz': round(rtf['with_voluntary'][0], 2),
+        'tracking': tracking,
+        'worst': {
+            'steady_state_error_deg': max(v['steady_state_error_deg'] for v in tracking.values()),
+            'settling_time_s': max(v['settling_time_s'] for v in tracking.values()),
+            'overshoot_deg': max(v['overshoot_deg'] for v in tracking.values()),
+        },
+        'gravity_hold_max_error_deg': round(hold['max_error_deg'], 3),
+        'push': {k: (round(v, 3) if isinstance(v, float) else v) for k, v in push.items()
+                 if k in ('force_n', 'push_duration_s', 'max_deviation_deg', 'recovery_time_s', 'final_error_deg')},
+        'plots': plots,
+    }
+    json.dump(out, sys.stdout)
+    sys.stdout.write('\n')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,67 @@
+"""voluntary_controller node: head target + neck joint states in, muscle commands out (25 Hz of
+simulation time, triggered by the joint-state stamps). The controller itself is voluntary.py."""
+import numpy as np
+import rclpy
+from geometry_msgs.msg import QuaternionStamped
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+
+from neck_controller.voluntary import build_voluntary_controller
+
+
+def stamp_seconds(stamp):
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+class VoluntaryControllerNode(Node):
+    def __init__(self):
+        super().__init__('voluntary_controller')
+        self.controller, spec = build_voluntary_controller()
+        self.joint_names = list(spec.joint_names)
+        self.muscle_names = list(spec.muscle_names)
+        self.declare_parameter('rate_hz', 1.0 / self.controller.period)
+        self.period = 1.0 / float(self.get_parameter('rate_hz').value)
+        self.controller.period = self.period
+        self.next_tick = None
+        self.publisher = self.create_publisher(JointState, '/neck/muscle_commands', 10)
+        self.create_subscription(QuaternionStamped, '/head/target', self.target_callback, 10)
+        self.create_subscription(JointState, '/neck/joint_states', self.joint_state_callback, 10)
+
+    def target_callback(self, msg):
+        q = msg.quaternion
+        self.controller.set_target(quaternion=(q.w, q.x, q.y, q.z))
+
+    def joint_state_callback(self, msg):
+        now = stamp_seconds(msg.header.stamp)
+        if self.next_tick is not None and now + 1e-9 < self.next_tick:
+            return
+        self.next_tick = now + self.period if self.next_tick is None else max(self.next_tick + self.period, now)
+        index = {name: i for i, name in enumerate(msg.name)}
+        try:
+            order = [index[name] for name in self.joint_names]
+        except KeyError as missing:
+            self.get_logger().warn(f'joint state lacks {missing}', throttle_duration_sec=5.0)
+            return
+        qpos = np.asarray(msg.position, dtype=float)[order]
+        qvel = np.asarray(msg.velocity, dtype=float)[order] if len(msg.velocity) == len(msg.name) else None
+        e_set, edot_set, a_ff = self.controller.update(now, self.period, qpos, qvel)
+        out = JointState()
+        out.header.stamp = msg.header.stamp
+        out.name = self.muscle_names
+        out.position = e_set.tolist()
+        out.velocity = edot_set.tolist()
+        out.effort = a_ff.tolist()
+        self.publisher.publish(out)
+
+
+def main(args=None):
+    try:
+        with rclpy.init(args=args):
+            rclpy.spin(VoluntaryControllerNode())
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,118 @@
+"""Head-neck musculoskeletal system (issue 5): model, muscles, reflex law, controllers, training."""
+import os
+
+os.environ.setdefault('NUMBA_NUM_THREADS', '1')
+
+import numpy as np
+import pytest
+
+from neck_controller.evaluation import gravity_hold, push_response, step_response
+from neck_controller.model import build_model, load_spec
+from neck_controller.muscles import HillMuscles
+from neck_controller.reflex import ReflexController
+from neck_controller.simulation import NeckSimulation
+
+
+@pytest.fixture(scope='module')
+def built():
+    spec, model = build_model()
+    return spec, model, HillMuscles(spec, model)
+
+
+def test_model_has_24_dof_9_links_and_72_layered_muscles(built):
+    spec, model, muscles = built
+    assert model.nq == 24 and model.nv == 24
+    assert [model.body(i).name for i in range(1, model.nbody)] == ['base', 'C7', 'C6', 'C5', 'C4', 'C3', 'C2', 'C1', 'skull']
+    assert 'C4_flexion' in spec.joint_names and 'skull_axial_rotation' in spec.joint_names
+    assert len(muscles) == 72
+    assert {'sternocleidomastoid_sternal_L', 'splenius_capitis_R'} <= set(muscles.names)
+    assert set(muscles.layers) == {'deep', 'intermediate', 'superficial'}
+    assert model.opt.timestep == pytest.approx(0.00025)
+    assert np.all(model.jnt_stiffness > 0) and np.all(model.dof_damping > 0)
+    assert np.any(model.qpos_spring != 0)          # natural resting angles (A.2)
+
+
+def test_applied_muscle_forces_equal_moment_arms_times_tension(built):
+    import mujoco
+    spec, model, muscles = built
+    data = mujoco.MjData(model)
+    data.qpos[:] = np.random.default_rng(1).uniform(-0.1, 0.1, model.nq)
+    arms = muscles.moment_arms(model, data, data.qpos.copy())
+    mujoco.mj_forward(model, data)
+    muscles.reset()
+    muscles.sense(data)
+    muscles.actuate(data, np.random.default_rng(2).uniform(0, 1, len(muscles)))
+    qfrc = np.zeros(model.nv)
+    for b in range(model.nbody):
+        mujoco.mj_applyFT(model, data, data.xfrc_applied[b, :3].copy(), data.xfrc_applied[b, 3:].copy(),
+                          data.xipos[b].copy(), b, qfrc)
+    np.testing.assert_allclose(qfrc, arms @ muscles.tension, atol=1e-4 * np.abs(qfrc).max())
+
+
+def test_reflex_law_and_clipping():
+    n = 3
+    strain, rate = np.array([0.1, -0.1, 0.0]), np.array([0.0, 0.0, 1.0])
+    reflex = ReflexController()
+    reflex.configure(['a', 'b', 'c'], strain, rate, {'kp': 2.0, 'kd': 0.5, 'extrapolate_setpoint': False})
+    reflex.activate()
+    reflex.set_command(0.0, np.zeros(n), np.zeros(n), np.full(n, 0.2))
+    a = reflex.update(0.0, 0.00025).copy()
+    np.testing.assert_allclose(a, [0.2 + 0.2, 0.0, 0.2 + 0.5])
+    strain[:] = 5.0
+    assert np.all(reflex.update(0.001, 0.00025) == 1.0)
+
+
+@pytest.mark.parametrize('target', [(60, 0, 0), (0, -40, 0), (0, 0, 30), (30, -20, 15)])
+def test_step_response_meets_tracking_targets(target):
+    res = step_response(target, duration=1.0)
+    assert res['finite']
+    assert res['steady_state_error_deg'] < 2.0
+    assert res['settling_time_s'] < 0.5
+    assert res['overshoot_deg'] < 5.0
+    assert 0.0 <= res['min_activation'] and res['max_activation'] <= 1.0
+
+
+def test_neutral_target_holds_against_gravity():
+    assert gravity_hold(duration=1.5)['max_error_deg'] < 2.0
+
+
+def test_push_on_skull_is_rejected():
+    res = push_response(force=(0.0, 40.0, 0.0), push_duration=0.1, settle_time=1.2)
+    assert res['max_deviation_deg'] > 2.0          # the push does move the head
+    assert res['recovery_time_s'] < 1.0
+    assert res['final_error_deg'] < 2.0
+
+
+def test_random_target_sequences_stay_bounded_and_finite():
+    rng = np.random.default_rng(5)
+    sim = NeckSimulation()
+    for _ in range(12):
+        sim.set_target(*rng.uniform([-70, -50, -40], [70, 50, 40]))
+        for _ in range(10):
+            sim.run_for(0.025)
+            a = sim.activation
+            assert np.all(np.isfinite(a)) and a.min() >= 0.0 and a.max() <= 1.0
+            assert np.all(np.isfinite(sim.data.qpos))
+    names, q, qd = sim.joint_state()
+    assert len(names) == 24 and np.isfinite(q).all() and np.isfinite(qd).all()
+    assert np.isclose(np.linalg.norm(sim.head_orientation()), 1.0)
+
+
+def test_shipped_weights_load_and_match_the_muscles(built):
+    from neck_controller.voluntary import DATA_DIR, MLP
+    net = MLP.load(DATA_DIR / 'voluntary_mlp.npz')
+    out = net(np.zeros(3))
+    assert out.shape == (72,) and np.all((out >= 0) & (out <= 1))
+    assert list(net.meta['meta_muscles']) == built[2].names
+
+
+def test_training_is_reproducible_from_the_seed():
+    from neck_controller.train import fit, generate
+    rng_box = {'yaw': 60.0, 'pitch': 40.0, 'roll': 30.0}
+    x, a, e, res, names = generate(12, 3, rng_box, 0.05, 3e-3)
+    x2, a2, *_ = generate(12, 3, rng_box, 0.05, 3e-3)
+    np.testing.assert_array_equal(a, a2)
+    w1, _ = fit(x, a, 3, [8], 5, 1e-2, 8)
+    w2, _ = fit(x, a, 3, [8], 5, 1e-2, 8)
+    for key in w1:
+        np.testing.assert_array_equal(w1[key], w2[key])
