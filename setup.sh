@@ -31,9 +31,11 @@ stamp=".venv/.requirements.sha256"
 want="$(cat requirements.txt src/*/setup.py src/neuroface/pyproject.toml | sha256sum | cut -d' ' -f1)"
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   say "installing pinned dependencies (first run: a few minutes)"
-  "$VPY" -m pip install -q --upgrade pip
-  "$VPY" -m pip install -q -r requirements.txt
-  "$VPY" -m pip install -q --no-deps --no-build-isolation \
+  # this machine's pip config names optional local index folders and warns for each one missing
+  quiet_pip() { "$VPY" -m pip "$@" 2> >(grep -v "is ignored: it is neither a file nor a directory" >&2); }
+  quiet_pip install -q --upgrade pip
+  quiet_pip install -q -r requirements.txt
+  quiet_pip install -q --no-deps --no-build-isolation \
     -e src/neuroface -e src/face_perception -e src/face_sim -e src/face_controller -e src/neck_controller
   echo "$want" > "$stamp"
 else

@@ -67,6 +67,29 @@ def test_extract_cli_reports_unreadable_input(tmp_path):
     assert not (tmp_path / 'o.csv').exists()
 
 
+OPENFACE_HEADER = ('frame, face_id, timestamp, confidence, success, gaze_0_x, pose_Tx, pose_Ty, pose_Tz, '
+                   'pose_Rx, pose_Ry, pose_Rz, ' + ', '.join(f'{a}_r' for a in AU_NAMES) + ', AU28_c')
+
+
+def test_reads_openface_layout(tmp_path):
+    # OpenFace's own layout: ', ' separator, columns we do not write (gaze, AU*_c) mixed in
+    path = tmp_path / 'of.csv'
+    values = ', '.join(['1.50'] * len(AU_NAMES))
+    path.write_text(OPENFACE_HEADER + '\n' + f'1, 0, 0.000, 0.98, 1, 0.2, 3.9, 27.3, 233.5, -0.123, 0.0, -0.004, {values}, 0.00\n'
+                    + f'2, 0, 0.033, 0.00, 0, 0.0, 0, 0, 0, 0, 0, 0, {values}, 0.00\n')
+    rows = read_openface_csv(path)
+    assert [r['success'] for r in rows] == [True, False]
+    assert rows[0]['pose_Rx'] == -0.123 and rows[0]['AU45_r'] == 1.5
+
+
+def test_rejects_csv_without_au_columns(tmp_path):
+    path = tmp_path / 'other.csv'
+    path.write_text('a, b\n1, 2\n')
+    with pytest.raises(ValueError, match='other.csv'):
+        read_openface_csv(path)
+
+
+@pytest.mark.skipif(not REFERENCE.is_dir(), reason=f'OpenFace reference outputs not present at {REFERENCE}')
 def test_reads_openface_own_csv():
     rows = read_openface_csv(REFERENCE / 'WolfgangLanger_Pexels.mp4.static.csv')
     assert len(rows) == 472 and sum(not r['success'] for r in rows) == 1
