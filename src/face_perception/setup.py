@@ -19,7 +19,8 @@ setup(
     entry_points={
         'console_scripts': [
             'video_source = face_perception.nodes.video_source:main',
-            'au_extractor = face_perception.nodes.au_extractor:main'
+            'au_extractor = face_perception.nodes.au_extractor:main',
+            'bag_replay = face_perception.nodes.bag_replay:main',
         ],
     },
 )
