@@ -77,7 +77,7 @@ def test_neutral_target_holds_against_gravity():
 
 
 def test_push_on_skull_is_rejected():
-    res = push_response(force=(0.0, 40.0, 0.0), push_duration=0.1, settle_time=1.2)
+    res = push_response(force=(0.0, 100.0, 0.0), push_duration=0.1, settle_time=1.2)
     assert res['max_deviation_deg'] > 2.0          # the push does move the head
     assert res['recovery_time_s'] < 1.0
     assert res['final_error_deg'] < 2.0

@@ -49,7 +49,7 @@ def measure(t, target, start, actual, error, acts):
                 min_activation=float(acts.min()), finite=bool(np.isfinite(actual).all() and np.isfinite(acts).all()))
 
 
-def push_response(force=(0.0, 40.0, 0.0), push_duration=0.1, settle_time=1.5, sample_dt=0.0025, sim=None):
+def push_response(force=(0.0, 100.0, 0.0), push_duration=0.1, settle_time=1.5, sample_dt=0.0025, sim=None):
     """Hold neutral, push the skull, and measure the largest deviation and the time back within 2 deg."""
     sim = sim or NeckSimulation()
     sim.set_target(0.0, 0.0, 0.0)
