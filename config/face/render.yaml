@@ -1,0 +1,25 @@
+# Camera, lighting and materials of the face renderer (cm, head frame: x subject's left, y up, z forward).
+camera:
+  yfov_deg: 30.0
+  distance_cm: 60.0          # face ~55% of the image height
+  target: [0.0, -0.5, 0.0]
+lighting:
+  ambient: [0.35, 0.35, 0.35]
+  key:  {direction: [-0.3, -0.35, -1.0], intensity: 2.6, color: [1.0, 0.97, 0.92]}
+  fill: {direction: [0.6, 0.1, -0.8], intensity: 1.0, color: [0.9, 0.95, 1.0]}
+background: [0.55, 0.6, 0.65]
+flat_shading: false          # true: pyrender FLAT (no lighting, ~5x cheaper)
+texture:
+  size: 512
+  seed: 7
+  skin: [205, 160, 135]
+  lips: [170, 75, 80]
+  brows: [75, 55, 45]
+  lash: [40, 28, 25]
+eyes:
+  sclera: [235, 232, 225]
+  iris: [85, 60, 40]
+  pupil: [12, 10, 10]
+mouth:
+  cavity: [45, 15, 18]
+  teeth: [235, 230, 210]

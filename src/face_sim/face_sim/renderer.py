@@ -1,0 +1,203 @@
+"""Offscreen renderer of the face: pyrender on EGL, one GL context per process, static geometry (eyes,
+mouth cavity, teeth) resident on the GPU and only the skin vertices re-uploaded each frame.
+
+    renderer = FaceRenderer(256, 256)
+    rgb = renderer.render(skin_vertices, head_rotation=R, jaw_pose=(R_jaw, t_jaw))   # H x W x 3 uint8
+"""
+import os
+
+import numpy as np
+
+os.environ.setdefault('PYOPENGL_PLATFORM', 'egl')
+if not hasattr(np, 'infty'):      # numpy 2 removed np.infty, which pyrender uses for scene bounds
+    np.infty = np.inf
+
+_SHARED = {}   # one offscreen GL context (pyrender OffscreenRenderer) per process, resized on demand
+
+
+def load_render_config():
+    from neuroface.paths import load_config
+    return load_config('face/render.yaml')
+
+
+def _as_rotation(head_rotation):
+    if head_rotation is None:
+        return np.eye(3)
+    r = np.asarray(head_rotation, dtype=np.float64)
+    if r.shape == (3, 3):
+        return r
+    if r.shape == (4,):          # quaternion w, x, y, z
+        w, x, y, z = r / np.linalg.norm(r)
+        return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    raise ValueError(f'head_rotation must be a 3x3 matrix or a (w, x, y, z) quaternion, got shape {r.shape}')
+
+
+def _sphere(radius, rings=24, segments=32):
+    theta = np.linspace(0, np.pi, rings + 1)
+    phi = np.linspace(0, 2 * np.pi, segments + 1)
+    t, p = np.meshgrid(theta, phi, indexing='ij')
+    # pole along +z (the gaze direction)
+    pts = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
+    faces = []
+    for i in range(rings):
+        for j in range(segments):
+            a = i * (segments + 1) + j
+            b = a + segments + 1
+            faces += [[a, b, a + 1], [a + 1, b, b + 1]]
+    return pts * radius, pts, np.array(faces)
+
+
+def _face_normals_fast(vertices, triangles):
+    fn = np.cross(vertices[triangles[:, 1]] - vertices[triangles[:, 0]], vertices[triangles[:, 2]] - vertices[triangles[:, 0]])
+    normals = np.zeros_like(vertices)
+    for k in range(3):
+        np.add.at(normals, triangles[:, k], fn)
+    return normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+
+
+class FaceRenderer:
+    """Renders the skin of a `FaceModel` (or any N x 3 vertex array in its topology) with eyes and mouth."""
+
+    def __init__(self, width=256, height=256, model=None, config=None):
+        import pyrender
+        import trimesh
+        from .mesh import build_surface
+        from .texture import paint_skin_texture
+        from .tissue import load_tissue_config
+        self.width, self.height = int(width), int(height)
+        if self.width < 16 or self.height < 16:
+            raise ValueError(f'image size {width}x{height} is too small (at least 16x16)')
+        self.config = config or load_render_config()
+        cfg = self.config
+        if model is None:
+            from .tissue import FaceModel
+            model = FaceModel()
+        self.model = model
+        surface = model.surface
+        self.triangles = surface.triangles.astype(np.int64)
+        self._unique_tri = self.triangles
+        texture_image = paint_skin_texture(surface.uv[:468], cfg['texture'])
+        self.texture_image = texture_image
+        uv_gl = np.column_stack([surface.uv[:, 0], 1.0 - surface.uv[:, 1]])   # pyrender flips the image
+        self._uv = uv_gl.astype(np.float32)
+        material = pyrender.MetallicRoughnessMaterial(
+            baseColorTexture=pyrender.Texture(source=texture_image, source_channels='RGB'),
+            metallicFactor=0.0, roughnessFactor=0.75, baseColorFactor=[1.0, 1.0, 1.0, 1.0])
+        self._face_primitive = pyrender.Primitive(
+            positions=surface.vertices.astype(np.float32), normals=surface.normals.astype(np.float32),
+            texcoord_0=self._uv, indices=self.triangles.astype(np.uint32), material=material)
+        face_mesh = pyrender.Mesh([self._face_primitive])
+
+        scene = pyrender.Scene(bg_color=np.r_[np.asarray(cfg['background']), 1.0],
+                               ambient_light=np.asarray(cfg['lighting']['ambient']))
+        self.head = pyrender.Node(name='head', matrix=np.eye(4))
+        scene.add_node(self.head)
+        scene.add_node(pyrender.Node(name='skin', mesh=face_mesh), parent_node=self.head)
+        # eyeballs: sclera, iris and pupil painted as vertex colours on a sphere looking along +z
+        ecfg = cfg['eyes']
+        r = model.eye_radius
+        pts, unit, faces = _sphere(r)
+        ang = np.degrees(np.arccos(np.clip(unit[:, 2], -1, 1)))
+        iris_ang = np.degrees(np.arcsin(min(model.config['eyes']['iris_radius'] / r, 1)))
+        pupil_ang = np.degrees(np.arcsin(min(model.config['eyes']['pupil_radius'] / r, 1)))
+        colors = np.where((ang < pupil_ang)[:, None], ecfg['pupil'], np.where((ang < iris_ang)[:, None], ecfg['iris'], ecfg['sclera']))
+        eye_mesh = pyrender.Mesh.from_trimesh(trimesh.Trimesh(pts, faces, vertex_colors=np.c_[colors, np.full(len(colors), 255)], process=False), smooth=True)
+        for centre in model.eye_centres:
+            pose = np.eye(4)
+            pose[:3, 3] = centre
+            scene.add_node(pyrender.Node(mesh=eye_mesh, matrix=pose), parent_node=self.head)
+        # mouth: a dark cavity behind the lips, upper teeth on the skull, lower teeth on the jaw
+        mouth = model.rest_skin[[13, 14, 78, 308]]
+        centre = mouth[:2].mean(axis=0)
+        cavity = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
+        cavity.apply_scale([2.6, 2.2, 2.0])
+        cavity.apply_translation(centre + np.array([0, -0.6, -2.3]))
+        cavity.visual.vertex_colors = np.r_[cfg['mouth']['cavity'], 255]
+        scene.add_node(pyrender.Node(mesh=pyrender.Mesh.from_trimesh(cavity, smooth=True)), parent_node=self.head)
+        teeth_color = np.r_[cfg['mouth']['teeth'], 255]
+
+        def teeth_arc(y_top, y_bottom, z_front):
+            # a curved strip of teeth following the dental arch
+            angles = np.linspace(-1.0, 1.0, 13)
+            xs, zs = 2.0 * np.sin(angles), z_front - 1.6 * (1 - np.cos(angles))
+            verts, faces = [], []
+            for k, (xv, zv) in enumerate(zip(xs, zs)):
+                verts += [[xv, y_top, zv], [xv, y_bottom, zv]]
+                if k:
+                    a = 2 * (k - 1)
+                    faces += [[a, a + 1, a + 2], [a + 2, a + 1, a + 3]]
+            mesh = trimesh.Trimesh(np.array(verts), np.array(faces), process=False)
+            mesh.visual.vertex_colors = teeth_color
+            return pyrender.Mesh.from_trimesh(mesh, smooth=False)
+
+        z_teeth = centre[2] - 0.35
+        scene.add_node(pyrender.Node(mesh=teeth_arc(centre[1] + 0.55, centre[1] - 0.05, z_teeth)), parent_node=self.head)
+        self.lower_teeth = pyrender.Node(mesh=teeth_arc(centre[1] - 0.05, centre[1] - 0.6, z_teeth - 0.05))
+        scene.add_node(self.lower_teeth, parent_node=self.head)
+        # camera and lights (fixed in the world; the head turns)
+        cam = cfg['camera']
+        camera_pose = np.eye(4)
+        camera_pose[:3, 3] = np.asarray(cam['target']) + np.array([0, 0, cam['distance_cm']])
+        self.camera = pyrender.PerspectiveCamera(yfov=np.radians(cam['yfov_deg']), aspectRatio=self.width / self.height,
+                                                 znear=cam['distance_cm'] * 0.5, zfar=cam['distance_cm'] * 2)
+        scene.add(self.camera, pose=camera_pose)
+        for key in ('key', 'fill'):
+            light = cfg['lighting'][key]
+            direction = np.asarray(light['direction'], float)
+            direction /= np.linalg.norm(direction)
+            pose = np.eye(4)
+            z = -direction
+            x = np.cross([0, 1, 0], z)
+            x /= np.linalg.norm(x)
+            pose[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+            scene.add(pyrender.DirectionalLight(color=light['color'], intensity=light['intensity']), pose=pose)
+        self.scene = scene
+        self._flags = pyrender.RenderFlags.FLAT if cfg.get('flat_shading') else pyrender.RenderFlags.NONE
+        self._renderer = self._context()
+        self._interleaved = np.empty((len(surface.vertices), 8), np.float32)
+        self._interleaved[:, 6:8] = self._uv
+
+    def _context(self):
+        import pyrender
+        renderer = _SHARED.get('renderer')
+        if renderer is None:
+            renderer = pyrender.OffscreenRenderer(self.width, self.height)
+            _SHARED['renderer'] = renderer
+        return renderer
+
+    def render(self, vertices=None, head_rotation=None, jaw_pose=None):
+        """vertices: N x 3 skin (cm, head frame), default the model's current skin; head_rotation: 3x3 or
+        quaternion (w, x, y, z) from the neck; jaw_pose: (R, t), default the model's.  Returns H x W x 3 uint8."""
+        from OpenGL import GL
+        if vertices is None:
+            vertices = self.model.skin
+        vertices = np.asarray(vertices, dtype=np.float64)
+        if vertices.shape != (len(self._uv), 3):
+            raise ValueError(f'vertices must be {len(self._uv)} x 3, got {vertices.shape}')
+        if not np.all(np.isfinite(vertices)):
+            raise ValueError('vertices contain NaN or inf')
+        head = np.eye(4)
+        head[:3, :3] = _as_rotation(head_rotation)
+        self.scene.set_pose(self.head, head)
+        R, t = jaw_pose if jaw_pose is not None else self.model.jaw_pose
+        jaw = np.eye(4)
+        jaw[:3, :3], jaw[:3, 3] = R, t
+        self.scene.set_pose(self.lower_teeth, jaw)
+        renderer = self._renderer
+        if renderer.viewport_width != self.width or renderer.viewport_height != self.height:
+            renderer.viewport_width, renderer.viewport_height = self.width, self.height
+        self.camera.aspectRatio = self.width / self.height
+        self._interleaved[:, 0:3] = vertices
+        self._interleaved[:, 3:6] = _face_normals_fast(vertices, self.triangles)
+        primitive = self._face_primitive
+        if primitive._in_context():
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, primitive._buffers[0])
+            GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, self._interleaved.nbytes, self._interleaved)
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+        else:
+            primitive.positions = self._interleaved[:, 0:3].copy()
+            primitive.normals = self._interleaved[:, 3:6].copy()
+        color, _ = renderer.render(self.scene, flags=self._flags)
+        return np.ascontiguousarray(color[..., :3])
