@@ -7,6 +7,7 @@ import time
 
 import rclpy
 from builtin_interfaces.msg import Time
+from rclpy.exceptions import ParameterUninitializedException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -54,7 +55,10 @@ class BagReplay(Node):
         if self.rate <= 0:
             raise ValueError(f'parameter rate must be > 0, got {self.rate}')
         self.loop = self.get_parameter('loop').value
-        self.topics = list(self.get_parameter('topics').value or [])
+        try:
+            self.topics = list(self.get_parameter('topics').value)
+        except ParameterUninitializedException:
+            self.topics = []
         self.info = bag_info(self.bag)
         if not self.info.message_count:
             raise BagError(f'{self.bag}: the bag holds no messages')
