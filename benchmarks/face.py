@@ -1,0 +1,59 @@
+"""Face benchmark: tissue solve ms/frame (warm-started, per video frame), render ms/frame at 256x256 and
+640x480, solve+render frames/s, node count.  Prints one JSON object (--json) on one core."""
+import argparse
+import json
+import os
+import time
+
+os.environ.setdefault('NUMBA_NUM_THREADS', '1')
+os.environ.setdefault('OMP_NUM_THREADS', '1')
+os.environ.setdefault('OPENBLAS_NUM_THREADS', '1')
+
+import numpy as np
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument('--json', action='store_true', help='print only the JSON object')
+    parser.add_argument('--frames', type=int, default=60)
+    args = parser.parse_args()
+    from face_sim.muscles import N_ACTUATORS, neutral_activation
+    from face_sim.renderer import FaceRenderer
+    from face_sim.tissue import FaceModel
+    model = FaceModel()
+    rng = np.random.default_rng(0)
+    # a smooth random activation trajectory at video rate
+    keys = rng.uniform(0, 1, (args.frames // 10 + 2, N_ACTUATORS)) * (rng.uniform(size=(args.frames // 10 + 2, N_ACTUATORS)) < 0.3)
+    keys[:, -2:] = 0.5
+    t = np.arange(args.frames) / 10.0
+    trajectory = np.stack([np.interp(t, np.arange(len(keys)), keys[:, j]) for j in range(N_ACTUATORS)], 1)
+    model.step(neutral_activation())
+    solve = []
+    for a in trajectory:
+        t0 = time.perf_counter()
+        model.step(a)
+        solve.append(time.perf_counter() - t0)
+    result = {'surface_nodes': model.n_surface, 'tissue_nodes': model.n_free, 'dof': 3 * model.n_free,
+              'springs': int(len(model.spring_i)), 'iterations_per_frame': model.iterations_per_frame,
+              'solve_ms_median': round(1e3 * float(np.median(solve)), 2),
+              'solve_ms_p90': round(1e3 * float(np.percentile(solve, 90)), 2)}
+    for w, h in ((256, 256), (640, 480)):
+        renderer = FaceRenderer(w, h, model=model)
+        renderer.render()
+        times = []
+        for _ in range(20):
+            t0 = time.perf_counter()
+            renderer.render()
+            times.append(time.perf_counter() - t0)
+        result[f'render_ms_{w}x{h}_median'] = round(1e3 * float(np.median(times)), 2)
+    renderer = FaceRenderer(256, 256, model=model)
+    t0 = time.perf_counter()
+    for a in trajectory[:30]:
+        model.step(a)
+        renderer.render()
+    result['solve_render_fps_256'] = round(30 / (time.perf_counter() - t0), 1)
+    print(json.dumps(result))
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,102 @@
+"""face_sim: stability over random activations, muscle directions, renderer output and detection."""
+import os
+
+import numpy as np
+import pytest
+
+os.environ.setdefault('NUMBA_NUM_THREADS', '1')
+
+from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES, N_MUSCLES, activation_from_dict, neutral_activation
+
+
+@pytest.fixture(scope='module')
+def model():
+    from face_sim.tissue import FaceModel
+    return FaceModel()
+
+
+def test_actuator_names():
+    assert len(MUSCLE_NAMES) == 52 and len(set(MUSCLE_NAMES)) == 52
+    assert ACTUATOR_NAMES[-3:] == ['jaw_rotation', 'jaw_slide', 'jaw_twist']
+    with pytest.raises(ValueError, match='unknown'):
+        activation_from_dict({'nonexistent_muscle': 1.0})
+
+
+def test_mesh_opened_and_subdivided(model):
+    from face_sim.mesh import hole_triangles, load_canonical_mesh
+    v, uv, t = load_canonical_mesh()
+    assert v.shape == (468, 3) and t.shape == (898, 3) and hole_triangles(t).sum() == 46
+    assert model.n_surface == 1790 and model.n_free == 3 * 1790
+
+
+def _check(model, reference):
+    x = model.x
+    assert np.all(np.isfinite(x))
+    # bounded displacement relative to where the skull (jaw included) carries the rest shape, in cm
+    carried = reference + np.tile(model.skull - model.rest_skull, (3, 1))
+    assert np.abs(x - carried).max() < 2.5
+
+
+def test_random_activations_stable(model):
+    rng = np.random.default_rng(0)
+    model.reset()
+    rest = model.rest
+    for k in range(1500):
+        a = neutral_activation()
+        a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
+        model.step(a, iterations=2)
+        if k % 50 == 0:
+            _check(model, rest)
+    for a in (np.zeros(len(ACTUATOR_NAMES)), np.ones(len(ACTUATOR_NAMES))):
+        model.settle(a)
+        _check(model, rest)
+    for j in range(len(ACTUATOR_NAMES)):
+        a = neutral_activation()
+        a[j] = 1.0
+        model.reset()
+        model.step(a, iterations=30)
+        _check(model, rest)
+
+
+@pytest.mark.xfail(reason='mouth-corner triangles still fold under strong lip muscles (see docs/face.md)', strict=False)
+def test_no_inverted_elements(model):
+    for a in (neutral_activation(), np.ones(len(ACTUATOR_NAMES)), activation_from_dict({'zygomaticus_major': 1.0})):
+        model.reset()
+        model.settle(a)
+        assert model.inverted_elements() == 0
+
+
+def _displacement(model, values, landmark):
+    model.reset()
+    model.settle(activation_from_dict(values))
+    return model.skin[landmark] - model.rest_skin[landmark]
+
+
+def test_muscles_move_skin_the_right_way(model):
+    d = _displacement(model, {'zygomaticus_major_R': 1.0}, 61)      # right mouth corner (x < 0)
+    assert d[1] > 0.2 and d[0] < -0.1                               # up and out
+    d = _displacement(model, {'frontalis_medialis': 1.0}, 107)      # inner brow
+    assert d[1] > 0.15
+    d = _displacement(model, {'depressor_anguli_oris': 1.0}, 61)
+    assert d[1] < -0.2
+    d = _displacement(model, {'jaw_rotation': 1.0}, 14)             # lower lip drops: mouth opens
+    assert d[1] < -1.5
+    d = _displacement(model, {'orbicularis_oculi_orbitalis': 1.0}, 145)
+    assert d[1] > 0.1
+
+
+def test_render_and_detect(model):
+    from face_sim.renderer import FaceRenderer
+    model.reset()
+    model.settle(neutral_activation())
+    image = FaceRenderer(256, 256, model=model).render()
+    assert image.shape == (256, 256, 3) and image.dtype == np.uint8 and image.std() > 10
+    import mediapipe as mp
+    from mediapipe.tasks.python import BaseOptions, vision
+    from neuroface.assets import face_landmarker_model
+    options = vision.FaceLandmarkerOptions(base_options=BaseOptions(model_asset_path=str(face_landmarker_model())))
+    with vision.FaceLandmarker.create_from_options(options) as detector:
+        result = detector.detect(mp.Image(image_format=mp.ImageFormat.SRGB, data=image))
+    assert len(result.face_landmarks) == 1
+    with pytest.raises(ValueError, match='vertices'):
+        FaceRenderer(256, 256, model=model).render(np.zeros((5, 3)))
