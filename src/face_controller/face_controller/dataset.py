@@ -29,10 +29,13 @@ def _chunk_path(folder, chunk):
 class _Worker:
     """One per process: its own face model, GL context and extractor (one GL context per process)."""
     pipeline = None
+    settle_iterations = None
 
     @classmethod
     def init(cls, width, height):
         from face_controller.face_pipeline import FacePipeline
+        from neuroface.paths import load_config
+        cls.settle_iterations = int(load_config('face_controller/generation.yaml')['settle_iterations'])
         cls.pipeline = FacePipeline(width, height)
 
     @classmethod
@@ -42,11 +45,16 @@ class _Worker:
         pipeline = cls.pipeline
         sampler = ExpressionSampler(pipeline.actuator_names, pipeline.muscle_names)
         start, stop = chunk * CHUNK, min((chunk + 1) * CHUNK, count)
+        drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, per_expression))
+                 for i in range(start, stop)}
+        results = {}
+        # solving similar activations one after another makes each warm start close to its equilibrium
+        for i in sorted(drawn, key=lambda k: drawn[k][0].sum()):
+            results[i] = pipeline.render_and_extract(drawn[i][0], settle_iterations=cls.settle_iterations)
         rows = {k: [] for k in ('index', 'label', 'intensity', 'activations', 'aus', 'pose', 'success')}
         for i in range(start, stop):
-            rng = np.random.default_rng([seed, i])
-            activation, s, label = sampler.sample(rng, sampler.label_of(i, per_expression))
-            result = pipeline.render_and_extract(activation)
+            activation, s, label = drawn[i]
+            result = results[i]
             for key, value in (('index', i), ('label', label), ('intensity', s), ('activations', activation),
                                ('aus', result.au_vector()), ('pose', result.pose_euler),
                                ('success', result.success)):

@@ -12,7 +12,7 @@ class FacePipeline:
         from face_sim.tissue import FaceModel
         self.actuator_names, self.muscle_names = list(ACTUATOR_NAMES), list(MUSCLE_NAMES)
         self.model = FaceModel()
-        self.renderer = FaceRenderer(width, height)
+        self.renderer = FaceRenderer(width, height, model=self.model)
         self.extractor = AUExtractor(running_mode='image')
 
     @staticmethod
@@ -20,12 +20,12 @@ class FacePipeline:
         from face_sim.muscles import ACTUATOR_NAMES
         return {'actuator_names': list(ACTUATOR_NAMES), 'au_names': list(AU_NAMES)}
 
-    def render(self, activation, head_rotation=None):
-        self.model.settle(activation)
-        return self.renderer.render(self.model.skin, head_rotation=head_rotation)
+    def render(self, activation, head_rotation=None, settle_iterations=None):
+        self.model.settle(activation, max_iterations=settle_iterations)
+        return self.renderer.render(head_rotation=head_rotation)
 
-    def render_and_extract(self, activation, head_rotation=None):
-        return self.extractor.extract(self.render(activation, head_rotation))
+    def render_and_extract(self, activation, head_rotation=None, settle_iterations=None):
+        return self.extractor.extract(self.render(activation, head_rotation, settle_iterations))
 
     def close(self):
         self.extractor.close()

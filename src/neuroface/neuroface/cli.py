@@ -13,6 +13,8 @@ COMMANDS = {
     'extract': ('face_perception.extract_command', 'extract AUs and head pose to an OpenFace-style CSV'),
     'fetch-assets': ('neuroface.commands.fetch_assets', 'download and sha256-check models and test media'),
     'generate': ('face_controller.generate_command', 'generate (AUs, activations) training pairs from the face model'),
+    'neck-train': ('neck_controller.train_command',
+                   "generate equilibrium data from the neck model and train the voluntary controller's network"),
     'train': ('face_controller.train_command', 'train the FACS -> muscle network on a generated data set'),
     'evaluate': ('face_controller.evaluate_command', 'transfer error (source vs re-extracted AUs) on images/videos'),
 }
