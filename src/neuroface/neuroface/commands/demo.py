@@ -1,18 +1,17 @@
-"""Run the main job on the default input: a real face video from the py-feat wheel."""
+"""Run the main job on the default input: transfer py-feat's WolfgangLanger_Pexels.mp4 (a real face
+video fetched at set-up) onto the biomechanical face and neck; see `neuroface transfer`."""
 
 
 def add_arguments(parser):
     parser.add_argument('-o', '--output', default='out/demo', help='output folder (default: out/demo)')
+    parser.add_argument('--max-frames', type=int, default=None, help='stop after this many frames')
 
 
 def run(args):
-    from pathlib import Path
+    import argparse
     from neuroface.assets import asset_path
-    from face_perception.extract_command import extract_rows
-    from face_perception.openface_csv import write_openface_csv
+    from neuroface.commands import transfer
     video = asset_path('WolfgangLanger_Pexels.mp4')
-    out = Path(args.output)
-    rows, results = extract_rows(str(video))
-    write_openface_csv(out / 'source_aus.csv', rows)
-    print(f'demo: {video.name}: {len(rows)} frames, face in {sum(r.success for r in results)}; '
-          f'AUs in {out / "source_aus.csv"}')
+    print(f'demo: transferring {video.name} into {args.output}/')
+    return transfer.run(argparse.Namespace(input=str(video), output=args.output, weights=None, size=256,
+                                           max_frames=args.max_frames, no_neck=False))

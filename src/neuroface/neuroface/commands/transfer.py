@@ -1,0 +1,49 @@
+"""Transfer the expressions and head pose of an image, folder, video or rosbag onto the
+biomechanical face: writes a side-by-side video/grid (source | transferred), the source and
+transferred AUs as OpenFace CSVs, the activations CSV and an evaluation summary."""
+
+
+def add_arguments(parser):
+    parser.add_argument('input', help='image, image folder, video file, or bag:DIR (a rosbag2 of images)')
+    parser.add_argument('-o', '--output', required=True, help='output folder')
+    parser.add_argument('--weights', default=None, help='expression network weights (default: shipped model)')
+    parser.add_argument('--size', type=int, default=256, help='render size in pixels')
+    parser.add_argument('--max-frames', type=int, default=None, help='stop after this many frames')
+    parser.add_argument('--no-neck', action='store_true', help='keep the head still (skip the neck simulation)')
+
+
+def load_frames(spec, max_frames=None):
+    """(frames, fps, still) of any supported input; bags via face_perception.bags."""
+    from pathlib import Path
+    from face_perception.frame_sources import is_still_input, open_source
+    path = Path(spec[4:] if spec.startswith('bag:') else spec)
+    if spec.startswith('bag:') or (path.is_dir() and (path / 'metadata.yaml').is_file()):
+        from face_perception.bags import read_frames
+        bag_frames = [f for _, f in zip(range(max_frames or 10 ** 9), read_frames(str(path)))]
+        if len(bag_frames) >= 2:
+            span = (bag_frames[-1].stamp_ns - bag_frames[0].stamp_ns) / 1e9
+            fps = (len(bag_frames) - 1) / span if span > 0 else 30.0
+        else:
+            fps = 30.0
+        return [f.rgb for f in bag_frames], fps, False
+    source = open_source(spec)
+    frames = [f.rgb for _, f in zip(range(max_frames or 10 ** 9), source)]
+    return frames, source.fps, is_still_input(spec)
+
+
+def run(args):
+    import json
+    import sys
+    from face_perception.extractor import AUExtractor
+    from neuroface.transfer import Transfer, write_outputs
+    frames, fps, still = load_frames(args.input, args.max_frames)
+    if not frames:
+        raise ValueError(f'{args.input}: no frames')
+    with AUExtractor(running_mode='image' if still else 'video') as extractor:
+        source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames)]
+    from face_controller.network import ExpressionNetwork, default_weights_path
+    network = ExpressionNetwork.load(args.weights or default_weights_path())
+    transfer = Transfer(network, size=args.size, use_neck=not args.no_neck)
+    renders, result = transfer.run(frames, source_results, fps, still=still, progress=sys.stderr.isatty())
+    summary = write_outputs(args.output, frames, renders, result, transfer.network.actuator_names, fps, still)
+    print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict)}))

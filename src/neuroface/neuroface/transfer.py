@@ -1,0 +1,184 @@
+"""Offline expression + head-pose transfer: source frames -> AUs and head pose -> network -> face
+tissue, neck under its voluntary and reflex controllers -> rendered face; AUs read back from the
+render with the same extractor. ROS-free: the `neuroface transfer` command and the demo use it."""
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+# neck frame (REP-103: x forward, y left, z up) -> face/render frame (x subject's left, y up, z forward)
+NECK_TO_FACE = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
+CV_TO_FACE = np.diag([1.0, -1.0, -1.0])  # camera frame (x right, y down, z forward) -> face frame
+NECK_LIMITS_DEG = np.array([60.0, 40.0, 30.0])  # yaw, pitch, roll the neck is built to reach
+
+
+def neck_target_from_source_pose(pose_euler):
+    """OpenFace-convention camera-frame head rotation -> neck (yaw, pitch, roll) in rad, clamped to the neck's range."""
+    from face_perception.head_pose import rotation_from_euler_xyz
+    from neck_controller.posture import matrix_to_euler
+    r_face = CV_TO_FACE @ rotation_from_euler_xyz(*pose_euler) @ CV_TO_FACE
+    r_neck = NECK_TO_FACE.T @ r_face @ NECK_TO_FACE
+    limits = np.deg2rad(NECK_LIMITS_DEG)
+    return np.clip(matrix_to_euler(r_neck), -limits, limits)
+
+
+def face_rotation_from_neck(head_matrix):
+    return NECK_TO_FACE @ head_matrix @ NECK_TO_FACE.T
+
+
+@dataclass
+class TransferResult:
+    frames: int
+    source_results: list
+    transfer_results: list
+    activations: np.ndarray
+    head_targets_deg: np.ndarray
+    head_actual_deg: np.ndarray
+    timestamps: np.ndarray
+
+
+class Transfer:
+    """Holds one face model, renderer, neck simulation and extractor; `run` processes a frame list."""
+
+    def __init__(self, network=None, size=256, use_neck=True):
+        from face_controller.face_pipeline import FacePipeline
+        from face_controller.network import ExpressionNetwork, default_weights_path
+        self.network = network or ExpressionNetwork.load(default_weights_path())
+        self.pipeline = FacePipeline(size, size)
+        self.neck = None
+        if use_neck:
+            from neck_controller.simulation import NeckSimulation
+            self.neck = NeckSimulation()
+
+    def run(self, frames, source_results, fps, still=False, progress=True):
+        from tqdm import tqdm
+        from face_controller.evaluation import network_inputs
+        from neck_controller.posture import matrix_to_euler
+        good = [i for i, r in enumerate(source_results) if r.success]
+        activations = np.tile(self._neutral(), (len(frames), 1))
+        if good:
+            aus = np.array([source_results[i].au_vector() for i in good])
+            # the thesis normalizes each AU over all frames of the input; a single still cannot be
+            # normalized against itself, so it uses the training set's range instead
+            normalize = len(good) >= 2
+            activations[good] = self.network.activations(network_inputs(aus, self.network, normalize))
+        last = self._neutral()
+        renders, transferred, targets, actual = [], [], [], []
+        target = np.zeros(3)
+        for i in tqdm(range(len(frames)), desc='transfer', unit='frame', disable=not progress):
+            if source_results[i].success:
+                last = activations[i]
+                target = neck_target_from_source_pose(source_results[i].pose_euler)
+            activations[i] = last  # a frame without a face holds the last good expression and pose
+            head = np.eye(3)
+            if self.neck is not None:
+                self.neck.set_target(*target, degrees=False)
+                self.neck.run_for(1.0 if still else 1.0 / fps)
+                head = face_rotation_from_neck(self.neck.head_matrix())
+                actual.append(np.rad2deg(matrix_to_euler(self.neck.head_matrix())))
+            else:
+                actual.append(np.zeros(3))
+            targets.append(np.rad2deg(target))
+            if still:
+                self.pipeline.model.settle(activations[i])
+            else:
+                self.pipeline.model.step(activations[i])
+            image = self.pipeline.renderer.render(head_rotation=head)
+            renders.append(image)
+            transferred.append(self.pipeline.extractor.extract(image))
+        return renders, TransferResult(len(frames), source_results, transferred, activations,
+                                       np.array(targets), np.array(actual), np.arange(len(frames)) / fps)
+
+    def _neutral(self):
+        names = self.network.actuator_names
+        neutral = np.zeros(len(names))
+        for jaw in ('jaw_slide', 'jaw_twist'):
+            neutral[names.index(jaw)] = 0.5
+        return neutral
+
+
+def side_by_side_frame(source, render, height=360):
+    import cv2
+    scale = height / source.shape[0]
+    left = cv2.resize(source, (int(round(source.shape[1] * scale)), height))
+    right = cv2.resize(render, (height, height))
+    return np.hstack([left, right])
+
+
+def write_outputs(out, frames, renders, result, names, fps, still):
+    """Side-by-side video (or grid), AU CSVs, activations CSV, evaluation summary, AU plot."""
+    import csv
+    import json
+
+    import cv2
+
+    from face_controller.evaluation import mse_table
+    from face_perception.action_units import AU_NAMES
+    from face_perception.openface_csv import result_row, write_openface_csv
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    pairs = [side_by_side_frame(f, r) for f, r in zip(frames, renders)]
+    if still:
+        width = max(p.shape[1] for p in pairs)
+        grid = np.vstack([np.pad(p, ((0, 0), (0, width - p.shape[1]), (0, 0))) for p in pairs])
+        side_path = out / 'side_by_side.png'
+        cv2.imwrite(str(side_path), grid[:, :, ::-1])
+    else:
+        side_path = out / 'side_by_side.mp4'
+        partial = out / 'side_by_side.part.mp4'
+        h, w = pairs[0].shape[:2]
+        writer = cv2.VideoWriter(str(partial), cv2.VideoWriter_fourcc(*'mp4v'), fps, (w, h))
+        for p in pairs:
+            writer.write(np.ascontiguousarray(p[:, :, ::-1]))
+        writer.release()
+        partial.replace(side_path)
+    stamps = result.timestamps
+    write_openface_csv(out / 'source_aus.csv', [result_row(i + 1, 0.0 if still else stamps[i], r)
+                                                for i, r in enumerate(result.source_results)])
+    write_openface_csv(out / 'transferred_aus.csv', [result_row(i + 1, 0.0 if still else stamps[i], r)
+                                                     for i, r in enumerate(result.transfer_results)])
+    with open(out / 'activations.csv', 'w', newline='') as handle:
+        writer = csv.writer(handle)
+        writer.writerow(['frame', 'timestamp'] + list(names) + ['head_target_yaw', 'head_target_pitch',
+                        'head_target_roll', 'head_yaw', 'head_pitch', 'head_roll'])
+        for i in range(result.frames):
+            writer.writerow([i + 1, f'{stamps[i]:.3f}'] + [f'{v:.4f}' for v in result.activations[i]]
+                            + [f'{v:.2f}' for v in result.head_targets_deg[i]] + [f'{v:.2f}' for v in result.head_actual_deg[i]])
+    both = [i for i in range(result.frames) if result.source_results[i].success and result.transfer_results[i].success]
+    summary = {'frames': result.frames, 'source_faces': sum(r.success for r in result.source_results),
+               'transfer_faces': sum(r.success for r in result.transfer_results), 'side_by_side': str(side_path)}
+    if both:
+        src = np.array([result.source_results[i].au_vector() for i in both])
+        dst = np.array([result.transfer_results[i].au_vector() for i in both])
+        summary['au_mse_unnormalized'] = mse_table(src, dst, normalize=False)
+        if len(both) >= 2:
+            summary['au_mse_normalized'] = mse_table(src, dst, normalize=True)
+            summary['au_correlation'] = {au: (round(float(np.corrcoef(src[:, k], dst[:, k])[0, 1]), 3)
+                                              if src[:, k].std() > 0 and dst[:, k].std() > 0 else None)
+                                         for k, au in enumerate(AU_NAMES)}
+        yaw_error = np.abs(result.head_targets_deg[both, 0] - result.head_actual_deg[both, 0])
+        summary['head_yaw_tracking_error_deg_median'] = round(float(np.median(yaw_error)), 2)
+        if not still:
+            plot_au_curves(out / 'au_curves.png', stamps[both], src, dst)
+            summary['au_plot'] = str(out / 'au_curves.png')
+    (out / 'summary.json').write_text(json.dumps(summary, indent=1))
+    return summary
+
+
+def plot_au_curves(path, t, source, transferred, aus=('AU01', 'AU04', 'AU06', 'AU12', 'AU25', 'AU26')):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from face_perception.action_units import AU_NAMES
+    fig, axes = plt.subplots(len(aus), 1, figsize=(8, 1.6 * len(aus)), sharex=True)
+    for ax, au in zip(axes, aus):
+        k = AU_NAMES.index(au)
+        ax.plot(t, source[:, k], label='source')
+        ax.plot(t, transferred[:, k], label='transferred')
+        ax.set_ylabel(au)
+        ax.set_ylim(0, 5)
+    axes[0].legend(loc='upper right', ncol=2)
+    axes[-1].set_xlabel('time (s)')
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
