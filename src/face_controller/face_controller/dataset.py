@@ -40,11 +40,11 @@ class _Worker:
 
     @classmethod
     def run_chunk(cls, job):
-        folder, chunk, seed, count, per_expression = job
+        folder, chunk, size, seed, count, per_expression = job
         from face_controller.expressions import ExpressionSampler
         pipeline = cls.pipeline
         sampler = ExpressionSampler(pipeline.actuator_names, pipeline.muscle_names)
-        start, stop = chunk * CHUNK, min((chunk + 1) * CHUNK, count)
+        start, stop = chunk * size, min((chunk + 1) * size, count)
         drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, per_expression))
                  for i in range(start, stop)}
         results = {}
@@ -77,7 +77,7 @@ def _versions():
     return versions
 
 
-def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, progress=True):
+def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, progress=True, chunk=CHUNK):
     """Fill `folder` up to `count` samples; returns a summary dict (counts, failures)."""
     from tqdm import tqdm
     from face_controller.expressions import EXPRESSIONS
@@ -85,7 +85,7 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     (folder / 'chunks').mkdir(parents=True, exist_ok=True)
     per_expression = int(np.ceil(count / len(EXPRESSIONS)))
     meta_path = folder / 'metadata.json'
-    metadata = {'seed': seed, 'count': count, 'chunk': CHUNK, 'width': width, 'height': height,
+    metadata = {'seed': seed, 'count': count, 'chunk': chunk, 'width': width, 'height': height,
                 'samples_per_expression': per_expression, 'format': 'neuroface-dataset-1'}
     if meta_path.is_file():
         old = json.loads(meta_path.read_text())
@@ -93,7 +93,7 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
             if old.get(key) != metadata[key]:
                 raise ValueError(f'{folder} holds a data set with {key}={old.get(key)}, asked for {metadata[key]}; '
                                  'use another folder or the same settings to resume')
-    chunks = range(int(np.ceil(count / CHUNK)))
+    chunks = range(int(np.ceil(count / chunk)))
     todo = [c for c in chunks if not _chunk_path(folder, c).is_file()]
     from face_controller.face_pipeline import FacePipeline
     probe = FacePipeline.describe()
@@ -101,8 +101,8 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
                      'versions': _versions(), 'expressions': list(EXPRESSIONS)})
     meta_path.write_text(json.dumps(metadata, indent=1))
     workers = workers or multiprocessing.cpu_count()
-    jobs = [(str(folder), c, seed, count, per_expression) for c in todo]
-    bar = tqdm(total=count, initial=count - sum(min(CHUNK, count - c * CHUNK) for c in todo), unit='sample',
+    jobs = [(str(folder), c, chunk, seed, count, per_expression) for c in todo]
+    bar = tqdm(total=count, initial=count - sum(min(chunk, count - c * chunk) for c in todo), unit='sample',
                disable=not progress, desc='generate')
     if jobs:
         context = multiprocessing.get_context('spawn')
