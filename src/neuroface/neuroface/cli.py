@@ -16,6 +16,8 @@ COMMANDS = {
     'neck-train': ('neck_controller.train_command',
                    "generate equilibrium data from the neck model and train the voluntary controller's network"),
     'transfer': ('neuroface.commands.transfer', 'transfer a face video/image/bag onto the model: side-by-side output'),
+    'render': ('face_sim.render_command',
+               'render the biomechanical face (activations, expression, muscle, or --sheet) to PNG'),
     'train': ('face_controller.train_command', 'train the FACS -> muscle network on a generated data set'),
     'evaluate': ('face_controller.evaluate_command', 'transfer error (source vs re-extracted AUs) on images/videos'),
 }
