@@ -3,12 +3,12 @@ camera:
   yfov_deg: 30.0
   distance_cm: 60.0          # face ~55% of the image height
   target: [0.0, -0.5, 0.0]
-lighting:
+lighting:                    # baked per vertex (Lambert) into the colours of pyrender's FLAT shader
+  gain: 0.25                 # light intensity -> colour scale
   ambient: [0.35, 0.35, 0.35]
   key:  {direction: [-0.3, -0.35, -1.0], intensity: 2.6, color: [1.0, 0.97, 0.92]}
   fill: {direction: [0.6, 0.1, -0.8], intensity: 1.0, color: [0.9, 0.95, 1.0]}
 background: [0.55, 0.6, 0.65]
-flat_shading: false          # true: pyrender FLAT (no lighting, ~5x cheaper)
 texture:
   size: 512
   seed: 7

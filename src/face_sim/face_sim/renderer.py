@@ -1,6 +1,10 @@
 """Offscreen renderer of the face: pyrender on EGL, one GL context per process, static geometry (eyes,
 mouth cavity, teeth) resident on the GPU and only the skin vertices re-uploaded each frame.
 
+Fast path (DESIGN.md section 6): pyrender's FLAT (unlit) shader, Lambert lighting from the config's
+lights baked into per-vertex colours on the CPU (texture x colour in the shader), single-sample
+framebuffer (pyrender hard-codes 4x MSAA) and a colour-only read-back.
+
     renderer = FaceRenderer(256, 256)
     rgb = renderer.render(skin_vertices, head_rotation=R, jaw_pose=(R_jaw, t_jaw))   # H x W x 3 uint8
 """
@@ -49,12 +53,61 @@ def _sphere(radius, rings=24, segments=32):
     return pts * radius, pts, np.array(faces)
 
 
-def _face_normals_fast(vertices, triangles):
-    fn = np.cross(vertices[triangles[:, 1]] - vertices[triangles[:, 0]], vertices[triangles[:, 2]] - vertices[triangles[:, 0]])
-    normals = np.zeros_like(vertices)
-    for k in range(3):
-        np.add.at(normals, triangles[:, k], fn)
-    return normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+def _baked_lights(lighting):
+    """(ambient rgb, unit directions toward each light L x 3, colour x intensity L x 3) for CPU Lambert
+    shading; `gain` scales the lights to the brightness of pyrender's lit shader."""
+    gain = float(lighting.get('gain', 0.25))
+    directions, colours = [], []
+    for key in ('key', 'fill'):
+        light = lighting[key]
+        d = -np.asarray(light['direction'], float)
+        directions.append(d / np.linalg.norm(d))
+        colours.append(gain * float(light['intensity']) * np.asarray(light['color'], float))
+    return np.asarray(lighting['ambient'], float), np.array(directions), np.array(colours)
+
+
+def _install_single_sample_framebuffer(renderer):
+    """pyrender renders into a 4x multisample framebuffer and blits it, then reads depth too; one
+    single-sample framebuffer read back colour-only costs a fraction of that on llvmpipe."""
+    from OpenGL import GL
+    from pyrender.constants import RenderFlags
+
+    def configure(self=renderer):
+        if self._main_fb_dims != (self.viewport_width, self.viewport_height):
+            self._delete_main_framebuffer()
+        if self._main_fb is None:
+            self._main_cb, self._main_db = GL.glGenRenderbuffers(2)
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, self._main_cb)
+            GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA, self.viewport_width, self.viewport_height)
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, self._main_db)
+            GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, self.viewport_width, self.viewport_height)
+            self._main_fb = GL.glGenFramebuffers(1)
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, self._main_fb)
+            GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_RENDERBUFFER, self._main_cb)
+            GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, self._main_db)
+            self._main_fb_ms = self._main_fb
+            self._main_cb_ms = self._main_db_ms = None
+            self._main_fb_dims = (self.viewport_width, self.viewport_height)
+
+    def delete(self=renderer):
+        if self._main_fb is not None:
+            GL.glDeleteFramebuffers(1, [self._main_fb])
+            GL.glDeleteRenderbuffers(2, [self._main_cb, self._main_db])
+        self._main_fb = self._main_cb = self._main_db = None
+        self._main_fb_ms = self._main_cb_ms = self._main_db_ms = None
+        self._main_fb_dims = (None, None)
+
+    def read(scene, flags, self=renderer):
+        width, height = self._main_fb_dims
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._main_fb)
+        buf = GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
+        color = np.frombuffer(buf, dtype=np.uint8).reshape(height, width, 3)[::-1]
+        return color, None
+
+    renderer._delete_main_framebuffer()
+    renderer._configure_main_framebuffer = configure
+    renderer._delete_main_framebuffer = delete
+    renderer._read_main_framebuffer = read
 
 
 class FaceRenderer:
@@ -85,9 +138,17 @@ class FaceRenderer:
         material = pyrender.MetallicRoughnessMaterial(
             baseColorTexture=pyrender.Texture(source=texture_image, source_channels='RGB'),
             metallicFactor=0.0, roughnessFactor=0.75, baseColorFactor=[1.0, 1.0, 1.0, 1.0])
+        n_vertices = len(surface.vertices)
+        self._lights = _baked_lights(cfg['lighting'])
+        # triangle -> vertex incidence, so vertex normals are one sparse product per frame
+        import scipy.sparse as sp
+        rows = self.triangles.T.ravel()
+        self._incidence = sp.csr_matrix((np.ones(len(rows)), (rows, np.tile(np.arange(len(self.triangles)), 3))),
+                                        shape=(n_vertices, len(self.triangles)))
         self._face_primitive = pyrender.Primitive(
-            positions=surface.vertices.astype(np.float32), normals=surface.normals.astype(np.float32),
-            texcoord_0=self._uv, indices=self.triangles.astype(np.uint32), material=material)
+            positions=surface.vertices.astype(np.float32), texcoord_0=self._uv,
+            color_0=self._vertex_colours(surface.normals).astype(np.float32),
+            indices=self.triangles.astype(np.uint32), material=material)
         face_mesh = pyrender.Mesh([self._face_primitive])
 
         scene = pyrender.Scene(bg_color=np.r_[np.asarray(cfg['background']), 1.0],
@@ -103,6 +164,8 @@ class FaceRenderer:
         iris_ang = np.degrees(np.arcsin(min(model.config['eyes']['iris_radius'] / r, 1)))
         pupil_ang = np.degrees(np.arcsin(min(model.config['eyes']['pupil_radius'] / r, 1)))
         colors = np.where((ang < pupil_ang)[:, None], ecfg['pupil'], np.where((ang < iris_ang)[:, None], ecfg['iris'], ecfg['sclera']))
+        shade = self._shade(unit)[:, None]       # eyeballs turn with the head only: lighting baked at rest
+        colors = np.clip(colors * shade, 0, 255)
         eye_mesh = pyrender.Mesh.from_trimesh(trimesh.Trimesh(pts, faces, vertex_colors=np.c_[colors, np.full(len(colors), 255)], process=False), smooth=True)
         for centre in model.eye_centres:
             pose = np.eye(4)
@@ -154,16 +217,32 @@ class FaceRenderer:
             pose[:3, :3] = np.column_stack([x, np.cross(z, x), z])
             scene.add(pyrender.DirectionalLight(color=light['color'], intensity=light['intensity']), pose=pose)
         self.scene = scene
-        self._flags = pyrender.RenderFlags.FLAT if cfg.get('flat_shading') else pyrender.RenderFlags.NONE
+        self._flags = pyrender.RenderFlags.FLAT
         self._renderer = self._context()
-        self._interleaved = np.empty((len(surface.vertices), 8), np.float32)
-        self._interleaved[:, 6:8] = self._uv
+        self._interleaved = np.empty((n_vertices, 9), np.float32)   # position, uv, colour (pyrender's order)
+        self._interleaved[:, 3:5] = self._uv
+        self._interleaved[:, 8] = 1.0
+
+    def _shade(self, normals):
+        """Lambert shading factor per vertex: ambient + sum of directional lights (head-frame normals
+        already turned into the world)."""
+        ambient, directions, colours = self._lights
+        lambert = np.maximum(normals @ directions.T, 0.0)          # N x lights
+        return np.clip(ambient.mean() + lambert @ colours.mean(axis=1), 0.0, 1.0)
+
+    def _vertex_colours(self, normals):
+        ambient, directions, colours = self._lights
+        lambert = np.maximum(normals @ directions.T, 0.0)
+        rgb = np.clip(ambient[None, :] + lambert @ colours, 0.0, 1.0)
+        return np.c_[rgb, np.ones(len(rgb))]
 
     def _context(self):
         import pyrender
         renderer = _SHARED.get('renderer')
         if renderer is None:
             renderer = pyrender.OffscreenRenderer(self.width, self.height)
+            renderer._platform.make_current()
+            _install_single_sample_framebuffer(renderer._renderer)
             _SHARED['renderer'] = renderer
         return renderer
 
@@ -190,7 +269,11 @@ class FaceRenderer:
             renderer.viewport_width, renderer.viewport_height = self.width, self.height
         self.camera.aspectRatio = self.width / self.height
         self._interleaved[:, 0:3] = vertices
-        self._interleaved[:, 3:6] = _face_normals_fast(vertices, self.triangles)
+        t = self.triangles
+        face_normals = np.cross(vertices[t[:, 1]] - vertices[t[:, 0]], vertices[t[:, 2]] - vertices[t[:, 0]])
+        normals = self._incidence @ face_normals
+        normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+        self._interleaved[:, 5:8] = self._vertex_colours(normals @ head[:3, :3].T)[:, :3]
         primitive = self._face_primitive
         if primitive._in_context():
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, primitive._buffers[0])
@@ -198,6 +281,6 @@ class FaceRenderer:
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
         else:
             primitive.positions = self._interleaved[:, 0:3].copy()
-            primitive.normals = self._interleaved[:, 3:6].copy()
+            primitive.color_0 = self._interleaved[:, 5:9].copy()
         color, _ = renderer.render(self.scene, flags=self._flags)
         return np.ascontiguousarray(color[..., :3])
