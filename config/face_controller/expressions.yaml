@@ -3,7 +3,7 @@
 # weights (clipped to [0, 1]), a_i = w_i' * s with s ~ U[0, 1]; jaw_rotation ~ U[0, 1];
 # jaw_slide = jaw_twist = 0.5 (neutral).
 variation: 0.15
-samples_per_expression: 1000
+# `neuroface generate` makes 6000 samples by default: 1000 per expression, in turns of one chunk each.
 # A share of near-neutral samples (s ~ U[0, 0.1], jaw ~ U[0, 0.1]) anchors the bottom of every AU's
 # range, which the per-AU normalization maps to 0: without it the lowest AU values of the set are
 # whatever the weakest expression happened to give.

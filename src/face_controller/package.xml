@@ -9,6 +9,8 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>face_perception</exec_depend>
+  <exec_depend>face_sim</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -2,7 +2,8 @@
 
 Format (a folder):
   metadata.json          seed, count, chunk size, versions, actuator and AU names, neutral AUs
-  chunks/chunk_NNNNN.npz one file per CHUNK samples, written atomically (temp file + rename):
+  chunks/chunk_NNNNN.npz one file per CHUNK samples, one expression per chunk in turn (so any
+                         prefix is balanced), written atomically (temp file + rename):
       index (n,) int       global sample index; sample i always uses rng([seed, i])
       label (n,) str       expression (or 'neutral')
       intensity (n,)       the sample's s
@@ -40,12 +41,12 @@ class _Worker:
 
     @classmethod
     def run_chunk(cls, job):
-        folder, chunk, size, seed, count, per_expression = job
+        folder, chunk, size, seed, count = job
         from face_controller.expressions import ExpressionSampler
         pipeline = cls.pipeline
         sampler = ExpressionSampler(pipeline.actuator_names, pipeline.muscle_names)
         start, stop = chunk * size, min((chunk + 1) * size, count)
-        drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, per_expression))
+        drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
                  for i in range(start, stop)}
         results = {}
         # solving similar activations one after another makes each warm start close to its equilibrium
@@ -83,10 +84,9 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     from face_controller.expressions import EXPRESSIONS
     folder = Path(folder)
     (folder / 'chunks').mkdir(parents=True, exist_ok=True)
-    per_expression = int(np.ceil(count / len(EXPRESSIONS)))
     meta_path = folder / 'metadata.json'
     metadata = {'seed': seed, 'count': count, 'chunk': chunk, 'width': width, 'height': height,
-                'samples_per_expression': per_expression, 'format': 'neuroface-dataset-1'}
+                'expression_block': chunk, 'format': 'neuroface-dataset-1'}
     if meta_path.is_file():
         old = json.loads(meta_path.read_text())
         for key in ('seed', 'count', 'chunk', 'width', 'height'):
@@ -101,7 +101,7 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
                      'versions': _versions(), 'expressions': list(EXPRESSIONS)})
     meta_path.write_text(json.dumps(metadata, indent=1))
     workers = workers or multiprocessing.cpu_count()
-    jobs = [(str(folder), c, chunk, seed, count, per_expression) for c in todo]
+    jobs = [(str(folder), c, chunk, seed, count) for c in todo]
     bar = tqdm(total=count, initial=count - sum(min(chunk, count - c * chunk) for c in todo), unit='sample',
                disable=not progress, desc='generate')
     if jobs:

@@ -31,9 +31,9 @@ class ExpressionSampler:
                     w[self.index[name]] = weight
             self.weights[expression] = w
 
-    def label_of(self, sample_index, samples_per_expression):
-        """Expressions in blocks of `samples_per_expression`, in EXPRESSIONS order."""
-        return EXPRESSIONS[(sample_index // samples_per_expression) % len(EXPRESSIONS)]
+    def label_of(self, sample_index, block):
+        """Expressions take turns in blocks of `block` samples, so any prefix of a data set is balanced."""
+        return EXPRESSIONS[(sample_index // block) % len(EXPRESSIONS)]
 
     def sample(self, rng, expression):
         """(activation vector, intensity s, label); a neutral_share of draws are near-neutral."""

@@ -29,6 +29,7 @@ def run(args):
                                    'not_detected': int((~data['success']).sum()), 'seed': meta['seed']}
     network.save(args.output)
     plot = Path(args.plot or Path(args.output).with_suffix('.png'))
+    plot.parent.mkdir(parents=True, exist_ok=True)
     plot_convergence(history, plot)
     print(json.dumps({'weights': str(args.output), 'plot': str(plot),
                       **{k: network.metadata[k] for k in ('train_samples', 'validation_samples', 'final_train_mse',

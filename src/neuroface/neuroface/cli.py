@@ -13,6 +13,7 @@ COMMANDS = {
     'extract': ('face_perception.extract_command', 'extract AUs and head pose to an OpenFace-style CSV'),
     'fetch-assets': ('neuroface.commands.fetch_assets', 'download and sha256-check models and test media'),
     'generate': ('face_controller.generate_command', 'generate (AUs, activations) training pairs from the face model'),
+    'graph': ('neuroface.commands.graph', 'run the ROS 2 node graph (one process or --processes) without a ROS install'),
     'neck-train': ('neck_controller.train_command',
                    "generate equilibrium data from the neck model and train the voluntary controller's network"),
     'transfer': ('neuroface.commands.transfer', 'transfer a face video/image/bag onto the model: side-by-side output'),

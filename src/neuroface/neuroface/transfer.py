@@ -6,24 +6,13 @@ from pathlib import Path
 
 import numpy as np
 
-# neck frame (REP-103: x forward, y left, z up) -> face/render frame (x subject's left, y up, z forward)
-NECK_TO_FACE = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
-CV_TO_FACE = np.diag([1.0, -1.0, -1.0])  # camera frame (x right, y down, z forward) -> face frame
-NECK_LIMITS_DEG = np.array([60.0, 40.0, 30.0])  # yaw, pitch, roll the neck is built to reach
+from neck_controller.head_target import face_rotation_from_neck, neck_target_from_camera_rotation
 
 
 def neck_target_from_source_pose(pose_euler):
-    """OpenFace-convention camera-frame head rotation -> neck (yaw, pitch, roll) in rad, clamped to the neck's range."""
+    """OpenFace pose_Rx/Ry/Rz (rad) of the source -> neck (yaw, pitch, roll) target in rad."""
     from face_perception.head_pose import rotation_from_euler_xyz
-    from neck_controller.posture import matrix_to_euler
-    r_face = CV_TO_FACE @ rotation_from_euler_xyz(*pose_euler) @ CV_TO_FACE
-    r_neck = NECK_TO_FACE.T @ r_face @ NECK_TO_FACE
-    limits = np.deg2rad(NECK_LIMITS_DEG)
-    return np.clip(matrix_to_euler(r_neck), -limits, limits)
-
-
-def face_rotation_from_neck(head_matrix):
-    return NECK_TO_FACE @ head_matrix @ NECK_TO_FACE.T
+    return neck_target_from_camera_rotation(rotation_from_euler_xyz(*pose_euler))
 
 
 @dataclass

@@ -2,11 +2,12 @@
 simulation time, triggered by the joint-state stamps). The controller itself is voluntary.py."""
 import numpy as np
 import rclpy
-from geometry_msgs.msg import QuaternionStamped
+from geometry_msgs.msg import PoseStamped, QuaternionStamped
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
+from neck_controller.head_target import neck_target_from_camera_quaternion
 from neck_controller.voluntary import build_voluntary_controller
 
 
@@ -26,11 +27,20 @@ class VoluntaryControllerNode(Node):
         self.next_tick = None
         self.publisher = self.create_publisher(JointState, '/neck/muscle_commands', 10)
         self.create_subscription(QuaternionStamped, '/head/target', self.target_callback, 10)
+        # the observed head pose (camera frame, from au_extractor) becomes the neck target
+        self.create_subscription(PoseStamped, 'face/head_pose', self.head_pose_callback, 10)
         self.create_subscription(JointState, '/neck/joint_states', self.joint_state_callback, 10)
 
     def target_callback(self, msg):
         q = msg.quaternion
         self.controller.set_target(quaternion=(q.w, q.x, q.y, q.z))
+
+    def head_pose_callback(self, msg):
+        q = msg.pose.orientation
+        if not np.all(np.isfinite([q.x, q.y, q.z, q.w])) or abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1) > 0.1:
+            self.get_logger().warn('face/head_pose: not a unit quaternion; ignored', throttle_duration_sec=5.0)
+            return
+        self.controller.set_target(neck_target_from_camera_quaternion(q.x, q.y, q.z, q.w))
 
     def joint_state_callback(self, msg):
         now = stamp_seconds(msg.header.stamp)

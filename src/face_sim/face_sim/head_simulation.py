@@ -1,0 +1,65 @@
+"""The whole simulated head: neck multibody with Hill muscles (4 kHz, reflex controller in the loop),
+face tissue driven by muscle activations, and the renderer posed by the neck. ROS-free; the
+simulator node owns one and calls `advance` from its loop."""
+import numpy as np
+
+from neck_controller.head_target import face_rotation_from_neck
+
+
+class HeadSimulation:
+    """advance(seconds, reflex_update) steps physics; face_step() moves the skin; render() draws it."""
+
+    def __init__(self, render_width=256, render_height=256, face_iterations=None):
+        from neck_controller.simulation import NeckSimulation
+        from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
+        from face_sim.renderer import FaceRenderer
+        from face_sim.tissue import FaceModel
+        self.neck = NeckSimulation(voluntary=False)
+        self.face = FaceModel()
+        self.renderer = FaceRenderer(render_width, render_height, model=self.face)
+        self.actuator_names = list(ACTUATOR_NAMES)
+        self.face_activation = neutral_activation()
+        self.face_iterations = face_iterations
+
+    @property
+    def time(self):
+        return self.neck.time
+
+    def advance(self, seconds, reflex_update):
+        """Physics for `seconds` of simulation time; `reflex_update(time, period)` -> activations, every step."""
+        sim = self.neck
+        mj, model, data = sim._mj, sim.model, sim.data
+        for _ in range(int(round(seconds / sim.dt))):
+            mj.mj_step1(model, data)
+            sim.muscles.sense(data)
+            activation = reflex_update(data.time, sim.dt)
+            sim.muscles.actuate(data, activation)
+            if data.time < sim._external_until:
+                data.xfrc_applied[sim.skull_id] += sim._external
+            mj.mj_step2(model, data)
+            sim.step_count += 1
+        if not np.all(np.isfinite(data.qpos)):
+            raise FloatingPointError(f'neck state became non-finite at t={data.time:.4f} s')
+
+    def set_face_activation(self, activation):
+        activation = np.asarray(activation, dtype=np.float64)
+        if activation.shape != (len(self.actuator_names),) or not np.all(np.isfinite(activation)):
+            raise ValueError(f'face activation must be {len(self.actuator_names)} finite values')
+        self.face_activation = np.clip(activation, 0.0, 1.0)
+
+    def face_step(self):
+        return self.face.step(self.face_activation, iterations=self.face_iterations)
+
+    def head_rotation(self):
+        return face_rotation_from_neck(self.neck.head_matrix())
+
+    def render(self):
+        return self.renderer.render(head_rotation=self.head_rotation())
+
+    def joint_state(self):
+        return self.neck.joint_state()
+
+    def mesh_triangles(self):
+        """(vertices in the head frame rotated by the neck, m; triangles) for a visualization marker."""
+        vertices = (self.face.skin @ self.head_rotation().T) / 100.0  # cm -> m
+        return vertices, self.renderer.triangles

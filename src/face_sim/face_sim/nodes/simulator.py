@@ -1,0 +1,191 @@
+"""simulator: face tissue + neck multibody + renderer in one process, the reflex controller composed in.
+
+Each loop tick advances physics by `chunk_s` of simulation time at 4 kHz, the composed
+reflex_controller node being updated every step. It publishes `/clock`, `/neck/joint_states`
+(every chunk), and at `frame_rate_hz` of simulation time moves the skin to the latest
+`face/muscle_activations` and publishes the rendered face (`face/image`, stamped with the source
+frame the activations came from) and, at `mesh_rate_hz`, the skin as a TRIANGLE_LIST marker.
+"""
+import threading
+import time
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Point
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Image, JointState
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker
+
+from face_sim.head_simulation import HeadSimulation
+from neuroface.ros_messages import named_vector, rgb_to_image, vector_values
+
+
+def to_time_msg(seconds):
+    return Time(sec=int(seconds), nanosec=int(round((seconds % 1.0) * 1e9)) % 1000000000)
+
+
+class Simulator(Node):
+
+    def __init__(self):
+        super().__init__('simulator')
+        self.declare_parameter('frame_rate_hz', 25.0)      # face solve + render rate, simulation time
+        self.declare_parameter('chunk_s', 0.01)            # physics per loop tick (joint-state period)
+        self.declare_parameter('real_time_factor', 1.0)    # pace to the wall clock; 0 = as fast as possible
+        self.declare_parameter('render_size', 256)
+        self.declare_parameter('mesh_rate_hz', 2.0)        # RViz marker rate; 0 = off
+        self.declare_parameter('frame_id', 'head')
+        self.declare_parameter('max_sim_time', 0.0)        # stop after this much simulation time; 0 = never
+        self.frame_rate = self._positive('frame_rate_hz')
+        self.chunk = self._positive('chunk_s')
+        self.real_time_factor = self.get_parameter('real_time_factor').value
+        if self.real_time_factor < 0:
+            raise ValueError(f'parameter real_time_factor must be >= 0, got {self.real_time_factor}')
+        size = int(self.get_parameter('render_size').value)
+        if not 16 <= size <= 2048:
+            raise ValueError(f'parameter render_size must be in [16, 2048], got {size}')
+        self.mesh_rate = self.get_parameter('mesh_rate_hz').value
+        self.frame_id = self.get_parameter('frame_id').value
+        self.max_sim_time = self.get_parameter('max_sim_time').value
+
+        # The GL context belongs to the thread that creates it, so the physics/render thread builds
+        # the simulation and then waits for `start()`.
+        self._built = threading.Event()
+        self._go = threading.Event()
+        self._build_error = None
+        self.running = True
+        self.finished = False
+        self.thread = threading.Thread(target=self._thread_main, args=(size,), name='physics', daemon=True)
+        self.thread.start()
+        self._built.wait()
+        if self._build_error is not None:
+            raise self._build_error
+        from neck_controller.nodes.reflex_controller import ReflexControllerNode
+        self.reflex = ReflexControllerNode(controller=self.sim.neck.reflex)  # composed: same process, same loop
+        self.lock = threading.Lock()
+        self.source_stamp = None
+        self.frames_rendered = 0
+        self.bad_activations = 0
+
+        self.clock_publisher = self.create_publisher(Clock, '/clock', 10)
+        self.joint_publisher = self.create_publisher(JointState, '/neck/joint_states', 10)
+        self.image_publisher = self.create_publisher(Image, 'face/image', 10)
+        self.marker_publisher = self.create_publisher(Marker, 'face/mesh', 1)
+        self.create_subscription(JointState, 'face/muscle_activations', self.activation_callback, 10)
+
+    def _thread_main(self, size):
+        try:
+            self.sim = HeadSimulation(size, size)
+        except Exception as error:  # handed to the constructor, which raises it
+            self._build_error = error
+            self._built.set()
+            return
+        self._built.set()
+        self._go.wait()
+        try:
+            if self.running:
+                self.loop()
+        except Exception:
+            if rclpy.ok() and self.running:
+                raise
+            # shutting down: the context went away under a publish; nothing to report
+
+    def start(self):
+        self._go.set()
+
+    def stop(self):
+        self.running = False
+        self._go.set()
+        self.thread.join(timeout=5.0)
+
+    def _positive(self, name):
+        value = float(self.get_parameter(name).value)
+        if not np.isfinite(value) or value <= 0:
+            raise ValueError(f'parameter {name} must be > 0, got {value}')
+        return value
+
+    def activation_callback(self, msg):
+        try:
+            values = vector_values(msg, self.sim.actuator_names)
+            with self.lock:
+                self.sim.set_face_activation(values)
+                self.source_stamp = msg.header.stamp
+        except (KeyError, ValueError) as error:
+            self.bad_activations += 1
+            self.get_logger().warn(f'face/muscle_activations rejected: {error}', throttle_duration_sec=2.0)
+
+    def loop(self):
+        start_wall = time.monotonic()
+        next_frame = 0.0
+        next_mesh = 0.0
+        while self.running and rclpy.ok():
+            sim_time = self.sim.time
+            if self.max_sim_time and sim_time >= self.max_sim_time:
+                self.finished = True
+                return
+            if self.real_time_factor > 0:
+                ahead = sim_time / self.real_time_factor - (time.monotonic() - start_wall)
+                if ahead > 0:
+                    time.sleep(ahead)
+            self.sim.advance(self.chunk, self.reflex.update)
+            stamp = to_time_msg(self.sim.time)
+            self.clock_publisher.publish(Clock(clock=stamp))
+            names, position, velocity = self.sim.joint_state()
+            self.joint_publisher.publish(named_vector(names, position, stamp, velocity))
+            if self.sim.time + 1e-9 >= next_frame:
+                next_frame += 1.0 / self.frame_rate
+                with self.lock:
+                    self.sim.face_step()
+                    source_stamp = self.source_stamp
+                image = self.sim.render()
+                self.image_publisher.publish(rgb_to_image(image, source_stamp or stamp, self.frame_id))
+                self.frames_rendered += 1
+                if self.mesh_rate > 0 and self.sim.time + 1e-9 >= next_mesh:
+                    next_mesh = self.sim.time + 1.0 / self.mesh_rate
+                    self.marker_publisher.publish(self.mesh_marker(stamp))
+
+    def mesh_marker(self, stamp):
+        vertices, triangles = self.sim.mesh_triangles()
+        marker = Marker()
+        marker.header.stamp = stamp
+        marker.header.frame_id = self.frame_id
+        marker.ns, marker.id = 'face', 0
+        marker.type, marker.action = Marker.TRIANGLE_LIST, Marker.ADD
+        marker.pose.orientation.w = 1.0
+        marker.scale.x = marker.scale.y = marker.scale.z = 1.0
+        marker.color = ColorRGBA(r=0.93, g=0.75, b=0.65, a=1.0)
+        corners = vertices[np.asarray(triangles).reshape(-1)]
+        marker.points = [Point(x=float(x), y=float(y), z=float(z)) for x, y, z in corners]
+        return marker
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = Simulator()
+    except ValueError as error:
+        print(f'simulator: {error}', flush=True)
+        rclpy.try_shutdown()
+        raise SystemExit(2)
+    executor = MultiThreadedExecutor(num_threads=2)
+    executor.add_node(node)
+    executor.add_node(node.reflex)
+    node.start()
+    try:
+        while rclpy.ok() and not node.finished:
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.stop()
+        executor.shutdown()
+        node.reflex.destroy_node()
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()

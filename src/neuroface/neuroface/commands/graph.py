@@ -1,0 +1,135 @@
+"""Run the whole node graph without a ROS distribution: source (video, camera or bag) ->
+au_extractor -> expression_controller; face/head_pose -> voluntary_controller; simulator with the
+reflex controller composed in. All nodes in one process (multi-threaded executor), or with
+--processes each node as its own process, on the same topics as the launch files."""
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+NODES = [  # (package, executable, node name, params file in config/ros)
+    ('face_perception', 'au_extractor', 'au_extractor', 'au_extractor.yaml'),
+    ('face_controller', 'expression_controller', 'expression_controller', 'expression_controller.yaml'),
+    ('neck_controller', 'voluntary_controller', 'voluntary_controller', 'voluntary_controller.yaml'),
+    ('face_sim', 'simulator', 'simulator', 'simulator.yaml'),
+]
+
+
+def add_arguments(parser):
+    parser.add_argument('--source', required=True, help='video file, camera:N, or bag:DIR')
+    parser.add_argument('--processes', action='store_true', help='one process per node instead of one for all')
+    parser.add_argument('--duration', type=float, default=0.0, help='stop after this many seconds (0: until Ctrl-C)')
+    parser.add_argument('--loop', action='store_true', help='loop the video/bag')
+    parser.add_argument('--use-sim-time', action='store_true', help='all nodes but the simulator follow /clock')
+
+
+def source_node(spec, loop):
+    """(package, executable, node name, params file, overrides) of the frame source for `spec`."""
+    if spec.startswith('bag:'):
+        path = Path(spec[4:])
+        if not path.exists():
+            raise FileNotFoundError(f'--source {spec}: no bag at {path}')
+        return ('face_perception', 'bag_replay', 'bag_replay', 'bag_replay.yaml', {'bag': str(path), 'loop': loop})
+    if not spec.startswith('camera:') and not spec.isdigit() and not Path(spec).is_file():
+        raise FileNotFoundError(f'--source {spec}: no such video file (or use camera:N / bag:DIR)')
+    return ('face_perception', 'video_source', 'video_source', 'video_source.yaml' if not spec.startswith('camera') and
+            not spec.isdigit() else 'camera.yaml', {'source': spec, 'loop': loop})
+
+
+def parameters_file(source, use_sim_time):
+    """One ROS 2 parameter file for every node: config/ros/*.yaml plus the source and use_sim_time."""
+    import yaml
+    from neuroface.paths import config_dir
+    merged = {}
+    entries = [source[:4] + (source[4],)] + [n + ({},) for n in NODES]
+    for _, _, name, file_name, overrides in entries:
+        data = yaml.safe_load((config_dir() / 'ros' / file_name).read_text()) or {}
+        params = dict((data.get(name) or {}).get('ros__parameters') or {})
+        params.update(overrides)
+        params['use_sim_time'] = bool(use_sim_time) and name != 'simulator'
+        merged[name] = {'ros__parameters': params}
+    handle = tempfile.NamedTemporaryFile('w', suffix='.yaml', prefix='neuroface-graph-', delete=False)
+    yaml.safe_dump(merged, handle)
+    handle.close()
+    return handle.name
+
+
+def run_composed(source, params_file, duration):
+    import importlib
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    rclpy.init(args=['--ros-args', '--params-file', params_file])
+    classes = {
+        'video_source': ('face_perception.nodes.video_source', 'VideoSource'),
+        'bag_replay': ('face_perception.nodes.bag_replay', 'BagReplay'),
+        'au_extractor': ('face_perception.nodes.au_extractor', 'AUExtractorNode'),
+        'expression_controller': ('face_controller.nodes.expression_controller', 'ExpressionControllerNode'),
+        'voluntary_controller': ('neck_controller.nodes.voluntary_controller', 'VoluntaryControllerNode'),
+        'simulator': ('face_sim.nodes.simulator', 'Simulator'),
+    }
+    nodes = []
+    try:
+        for name in [n[2] for n in NODES] + [source[2]]:  # the source last: everything listens when frames flow
+            module, cls = classes[name]
+            nodes.append(getattr(importlib.import_module(module), cls)())
+        simulator = next(n for n in nodes if n.get_name() == 'simulator')
+        executor = MultiThreadedExecutor(num_threads=4)
+        for node in nodes + [simulator.reflex]:
+            executor.add_node(node)
+        simulator.start()
+        print(f'graph: {len(nodes) + 1} nodes in one process; Ctrl-C to stop', flush=True)
+        end = time.monotonic() + duration if duration else None
+        while rclpy.ok() and (end is None or time.monotonic() < end):
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        for node in nodes:
+            if hasattr(node, 'stop'):
+                node.stop()
+        for node in nodes:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def run_processes(source, params_file, duration):
+    bin_dir = Path(sys.executable).parent
+    processes = []
+    try:
+        for package, executable, _, _ in NODES + [source[:4]]:
+            processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
+                                              start_new_session=True))
+        print(f'graph: {len(processes)} processes; Ctrl-C to stop', flush=True)
+        end = time.monotonic() + duration if duration else None
+        while end is None or time.monotonic() < end:
+            time.sleep(0.2)
+            dead = [p for p in processes if p.poll() is not None and p.returncode not in (0,)]
+            if dead:
+                print(f'graph: a node exited with {dead[0].returncode}: {dead[0].args[0]}', file=sys.stderr)
+                return 1
+    except KeyboardInterrupt:
+        pass
+    finally:
+        for p in processes:
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGINT)
+        for p in processes:
+            try:
+                p.wait(10)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+    return 0
+
+
+def run(args):
+    source = source_node(args.source, args.loop)
+    params_file = parameters_file(source, args.use_sim_time)
+    try:
+        if args.processes:
+            return run_processes(source, params_file, args.duration)
+        return run_composed(source, params_file, args.duration)
+    finally:
+        os.unlink(params_file)
