@@ -1,0 +1,39 @@
+"""The neuroface node graph on a live webcam: video_source (camera) -> au_extractor -> ... -> simulator.
+
+    ros2 launch launch/camera.launch.py [camera:=0] [fps:=30.0] [use_sim_time:=true]
+"""
+import os
+
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument, IncludeLaunchDescription
+from launch.launch_description_sources import PythonLaunchDescriptionSource
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CONFIG_DIR = os.path.normpath(os.path.join(HERE, '..', 'config', 'ros'))
+GRAPH_NODES = 'au_extractor expression_controller voluntary_controller simulator'
+
+
+def generate_launch_description():
+    use_sim_time = LaunchConfiguration('use_sim_time')
+    config_dir = LaunchConfiguration('config_dir')
+    return LaunchDescription([
+        DeclareLaunchArgument('camera', default_value='0', description='camera index (or camera:N)'),
+        DeclareLaunchArgument('fps', default_value='0.0', description="frame rate (0: the camera's own)"),
+        DeclareLaunchArgument('use_sim_time', default_value='false',
+                              description='run every node on the /clock the simulator publishes'),
+        DeclareLaunchArgument('nodes', default_value=GRAPH_NODES,
+                              description='graph nodes to start besides the source (space-separated)'),
+        DeclareLaunchArgument('config_dir', default_value=CONFIG_DIR,
+                              description='folder of the <node>.yaml parameter files'),
+        Node(package='face_perception', executable='video_source', name='video_source', output='screen',
+             parameters=[PathJoinSubstitution([config_dir, 'camera.yaml']),
+                         {'source': ParameterValue(LaunchConfiguration('camera'), value_type=str),
+                          'fps': ParameterValue(LaunchConfiguration('fps'), value_type=float),
+                          'use_sim_time': ParameterValue(use_sim_time, value_type=bool)}]),
+        IncludeLaunchDescription(PythonLaunchDescriptionSource(os.path.join(HERE, 'graph.launch.py')),
+                                 launch_arguments={'use_sim_time': use_sim_time, 'config_dir': config_dir,
+                                                   'nodes': LaunchConfiguration('nodes')}.items()),
+    ])

@@ -1,0 +1,52 @@
+"""The processing part of the neuroface node graph, included by video/camera/bag.launch.py.
+
+au_extractor (camera/image_raw -> face/action_units, face/head_pose), expression_controller,
+voluntary_controller and the simulator (which composes the 4 kHz reflex controller and owns /clock).
+Parameters come from config/ros/<node>.yaml; `use_sim_time` goes to every node. `nodes:=` picks a
+subset (space-separated executable names), e.g. nodes:=au_extractor while the other nodes are being built.
+"""
+import os
+
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
+
+CONFIG_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'config', 'ros')
+
+# (package, executable = node name)
+GRAPH_NODES = [
+    ('face_perception', 'au_extractor'),
+    ('face_controller', 'expression_controller'),
+    ('neck_controller', 'voluntary_controller'),
+    ('face_sim', 'simulator'),
+]
+
+
+def graph_node(package, executable):
+    return Node(
+        package=package, executable=executable, name=executable, output='screen',
+        parameters=[PathJoinSubstitution([LaunchConfiguration('config_dir'), f'{executable}.yaml']),
+                    {'use_sim_time': ParameterValue(LaunchConfiguration('use_sim_time'), value_type=bool)}])
+
+
+def start_nodes(context):
+    wanted = context.launch_configurations['nodes'].split()
+    unknown = sorted(set(wanted) - {executable for _, executable in GRAPH_NODES})
+    if unknown:
+        raise ValueError(f"nodes:= names unknown node(s) {', '.join(unknown)}; "
+                         f"known: {' '.join(e for _, e in GRAPH_NODES)}")
+    return [graph_node(package, executable) for package, executable in GRAPH_NODES if executable in wanted]
+
+
+def generate_launch_description():
+    return LaunchDescription([
+        DeclareLaunchArgument('use_sim_time', default_value='false',
+                              description='run every node on the /clock the simulator publishes'),
+        DeclareLaunchArgument('config_dir', default_value=os.path.normpath(CONFIG_DIR),
+                              description='folder of the <node>.yaml parameter files'),
+        DeclareLaunchArgument('nodes', default_value=' '.join(e for _, e in GRAPH_NODES),
+                              description='which graph nodes to start (space-separated executable names)'),
+        OpaqueFunction(function=start_nodes),
+    ])
