@@ -1,5 +1,17 @@
-# simulator (face_sim): face tissue + neck multibody + renderer, reflex controller composed in,
-# publishes /clock. Placeholder until the node exists; its owner adds the parameters here.
+# simulator (face_sim): face tissue + neck multibody + renderer, reflex_controller composed into its
+# 4 kHz physics loop; publishes /clock, /neck/joint_states, face/image, face/mesh.
 simulator:
   ros__parameters:
-    use_sim_time: false   # overridden by the launch argument of the same name
+    use_sim_time: false      # the simulator owns /clock; it never follows it
+    frame_rate_hz: 25.0      # face solve + render rate, simulation time
+    chunk_s: 0.01            # physics per loop tick = /neck/joint_states period (s)
+    real_time_factor: 1.0    # pace simulation to the wall clock; 0 = as fast as possible
+    render_size: 256         # px, square
+    mesh_rate_hz: 2.0        # face/mesh marker rate; 0 = off
+    frame_id: head
+    max_sim_time: 0.0        # stop after this much simulation time (s); 0 = never
+reflex_controller:
+  ros__parameters:
+    kp: 60.0                 # strain-error gain (see config/neck/controller.yaml)
+    kd: 2.5                  # strain-rate-error gain
+    diagnostics_rate_hz: 1.0

@@ -1,5 +1,6 @@
-# voluntary_controller (neck_controller): 25 Hz head-pose -> strain set-points for the reflex level.
-# Placeholder until the node exists; the controller's numbers live in config/neck/controller.yaml.
+# voluntary_controller (neck_controller): /head/target (QuaternionStamped, neck frame) or the observed
+# face/head_pose (camera frame) + /neck/joint_states -> /neck/muscle_commands at 25 Hz of simulation time.
 voluntary_controller:
   ros__parameters:
     use_sim_time: false   # overridden by the launch argument of the same name
+    rate_hz: 25.0

@@ -53,6 +53,8 @@ ASSETS = {
                                   'c048a3025af89148424af1ed2371cddee49af92c911d94da13989706d04baf3f'),
     'single_face.mp4': (PY_FEAT, 'feat/tests/data/single_face.mp4',
                         '95ee1a41bfd0f50a2f9d3384eeb11dfe7601db3a173f24825d5146369216f571'),
+    'face_noface.mov': (PY_FEAT, 'feat/tests/data/face_noface.mov',
+                        'a76d6cea524a27790b613dd4133d0913c462beed33247b5f781566c4d0ab131c'),
     'no_face.mp4': (PY_FEAT, 'feat/tests/data/no_face.mp4',
                     'cdff4978e7fb4da63857754c918255ee501b6b89305ec6020ad9a9f768cf66d3'),
     'landscape.jpg': (PY_FEAT, 'feat/tests/data/free-mountain-vector-01.jpg',

@@ -9,6 +9,7 @@ import sys
 
 # name -> (module, one-line help)
 COMMANDS = {
+    'bag': ('face_perception.bag_command', 'write a video into a rosbag2, record topics of a running graph, inspect a bag'),
     'demo': ('neuroface.commands.demo', 'run the main job on the default input (a real face video)'),
     'extract': ('face_perception.extract_command', 'extract AUs and head pose to an OpenFace-style CSV'),
     'fetch-assets': ('neuroface.commands.fetch_assets', 'download and sha256-check models and test media'),

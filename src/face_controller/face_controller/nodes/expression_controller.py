@@ -13,12 +13,12 @@ class ExpressionControllerNode(Node):
 
     def __init__(self):
         super().__init__('expression_controller')
-        self.declare_parameter('weights', str(default_weights_path()))
+        self.declare_parameter('weights', '')  # '' = the shipped network
         self.declare_parameter('normalize', True)
         self.declare_parameter('normalize_warmup_frames', 30)
         self.declare_parameter('hold_time', 0.5)    # s of success=0 before relaxing
         self.declare_parameter('relax_time', 0.5)   # s to blend to neutral
-        network = ExpressionNetwork.load(self.get_parameter('weights').value)
+        network = ExpressionNetwork.load(self.get_parameter('weights').value or default_weights_path())
         self.controller = ExpressionController(
             network, self.get_parameter('normalize').value, self.get_parameter('normalize_warmup_frames').value,
             self.get_parameter('hold_time').value, self.get_parameter('relax_time').value)

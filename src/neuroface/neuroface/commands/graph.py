@@ -47,10 +47,12 @@ def parameters_file(source, use_sim_time):
     entries = [source[:4] + (source[4],)] + [n + ({},) for n in NODES]
     for _, _, name, file_name, overrides in entries:
         data = yaml.safe_load((config_dir() / 'ros' / file_name).read_text()) or {}
-        params = dict((data.get(name) or {}).get('ros__parameters') or {})
-        params.update(overrides)
-        params['use_sim_time'] = bool(use_sim_time) and name != 'simulator'
-        merged[name] = {'ros__parameters': params}
+        for node_name, entry in data.items():  # a file may also hold nodes composed into `name`
+            params = dict((entry or {}).get('ros__parameters') or {})
+            if node_name == name:
+                params.update(overrides)
+            params['use_sim_time'] = bool(use_sim_time) and name != 'simulator'
+            merged[node_name] = {'ros__parameters': params}
     handle = tempfile.NamedTemporaryFile('w', suffix='.yaml', prefix='neuroface-graph-', delete=False)
     yaml.safe_dump(merged, handle)
     handle.close()
