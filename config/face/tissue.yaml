@@ -19,6 +19,13 @@ springs:                   # uni-axial spring constants c_j (A.5), force units p
   fascia_skull: 1.6            # fascia to skull (SMAS attachment), same node
   fascia_skull_shear: 0.4
   lip_skull_factor: 0.35       # lips are held to the teeth loosely
+  lip_membrane_gain: 4.0       # membrane weight x (1 + gain) over the lips and mouth corners (anti-folding)
+muscle_layer_share: [0.3, 0.3, 0.4]   # muscle force on epidermis, dermal-fatty, fascia (insertion in the dermis)
+anti_inversion:                # projection after each iteration (strain limiting, position-based)
+  min_area_ratio: 0.15         # an epidermis triangle whose area (signed, about its rest normal) falls below
+                               # this fraction of rest is reset to the closest rotation of its rest shape
+  sweeps: 20
+  min_thickness_ratio: 0.6     # epidermis stays this fraction of its rest depth above the fascia
 volume:
   stiffness: 0.6               # volume-preservation force per unit relative volume change
 skull:
@@ -38,6 +45,9 @@ eyes:
   iris_radius: 0.55
   pupil_radius: 0.22
   behind_margin: 0.12          # eyeball surface this far behind the lid margins
+  lid_fold_cm: 0.35            # blink: upper-lid nodes up to this far above the margin turn fully ...
+  lid_fade_cm: 0.6             # ... fading to no turn this much higher (the lid fold)
+  blink_gain: 3.0              # blink blend = min(1, gain * a): the lid follows its closed path from low a
 jaw:
   pivot: [0.0, 0.3, -3.5]      # temporomandibular axis (x) through this point
   max_rotation_deg: 20.0       # jaw_rotation 0..1 -> 0..20 degrees open

@@ -106,14 +106,19 @@ def _membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, 
 
 
 @numba.njit(cache=True)
-def _muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weights, fascia_offset, rhs):
-    for e in range(len(rows)):
-        m = rows[e]
+def _muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weights, layer_share, n_surface, rhs):
+    """Muscle forces: mimetic muscles insert into the dermis, so each zone node's force is shared over
+    its three layers (`layer_share`, epidermis..fascia); this keeps the thin lip tissue from shearing
+    its layers past each other (inside-out prisms) under strong lip muscles."""
+    for e in range(len(rows) * 3):
+        layer = e % 3
+        e3 = e // 3
+        m = rows[e3]
         a = activation[m]
-        if a <= 0.0:
+        if a <= 0.0 or layer_share[layer] <= 0.0:
             continue
-        i = fascia_offset + nodes[e]
-        g = a * force[m] * weights[e]
+        i = layer * n_surface + nodes[e3]
+        g = a * force[m] * weights[e3] * layer_share[layer]
         dx = point[m, 0] - x[i, 0]
         dy = point[m, 1] - x[i, 1]
         dz = point[m, 2] - x[i, 2]
@@ -202,6 +207,83 @@ def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radiu
                     x[v, 2] = eye_centre[e, 2] + dz * s
 
 
+@numba.njit(cache=True)
+def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, sweeps, node_normal, rest_thickness,
+                 min_thickness, n_surface):
+    """Anti-inversion projection (position-based strain limiting): (1) an epidermis triangle whose signed
+    area about its reference normal drops below `min_ratio` x rest is replaced, in its tangent plane, by the
+    closest proper rotation of its rest shape about its centroid (normal components kept); a few
+    Gauss-Seidel sweeps settle neighbours; (0, first) each epidermis node is kept `min_thickness` x its rest depth
+    above its fascia node along the surface normal, so no prism turns inside out.  Returns fixes made."""
+    fixes = 0
+    fo = 2 * n_surface
+    for i in range(n_surface):
+        nx, ny, nz = node_normal[i, 0], node_normal[i, 1], node_normal[i, 2]
+        h = (x[i, 0] - x[fo + i, 0]) * nx + (x[i, 1] - x[fo + i, 1]) * ny + (x[i, 2] - x[fo + i, 2]) * nz
+        need = min_thickness * rest_thickness[i]
+        if h < need:
+            d = 0.5 * (need - h)
+            x[i, 0] += d * nx; x[i, 1] += d * ny; x[i, 2] += d * nz
+            x[fo + i, 0] -= d * nx; x[fo + i, 1] -= d * ny; x[fo + i, 2] -= d * nz
+            fixes += 1
+    for sweep in range(sweeps):
+        changed = 0
+        for t in range(len(triangles)):
+            a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+            n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
+            e1x = x[b, 0] - x[a, 0]; e1y = x[b, 1] - x[a, 1]; e1z = x[b, 2] - x[a, 2]
+            e2x = x[c, 0] - x[a, 0]; e2y = x[c, 1] - x[a, 1]; e2z = x[c, 2] - x[a, 2]
+            area = 0.5 * ((e1y * e2z - e1z * e2y) * n0 + (e1z * e2x - e1x * e2z) * n1 + (e1x * e2y - e1y * e2x) * n2)
+            if area >= min_ratio * rest_area[t]:
+                continue
+            changed += 1
+            if abs(n0) < 0.9:
+                t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
+            else:
+                t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
+            norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
+            t1x /= norm; t1y /= norm; t1z /= norm
+            t2x = n1 * t1z - n2 * t1y
+            t2y = n2 * t1x - n0 * t1z
+            t2z = n0 * t1y - n1 * t1x
+            # rest vertex positions in 2D relative to vertex a: 0, e1, -e3 (rest_2d rows are edges ab, bc, ca)
+            p = np.empty((3, 2))
+            p[0, 0] = 0.0; p[0, 1] = 0.0
+            p[1, 0] = rest_2d[t, 0, 0]; p[1, 1] = rest_2d[t, 0, 1]
+            p[2, 0] = -rest_2d[t, 2, 0]; p[2, 1] = -rest_2d[t, 2, 1]
+            pcu = (p[0, 0] + p[1, 0] + p[2, 0]) / 3.0
+            pcv = (p[0, 1] + p[1, 1] + p[2, 1]) / 3.0
+            cx = (x[a, 0] + x[b, 0] + x[c, 0]) / 3.0
+            cy = (x[a, 1] + x[b, 1] + x[c, 1]) / 3.0
+            cz = (x[a, 2] + x[b, 2] + x[c, 2]) / 3.0
+            # current positions in 2D about the centroid; best rotation (2D Procrustes)
+            s00 = 0.0; s01 = 0.0
+            q = np.empty((3, 2))
+            vs = (a, b, c)
+            for k in range(3):
+                v = vs[k]
+                dx = x[v, 0] - cx; dy = x[v, 1] - cy; dz = x[v, 2] - cz
+                q[k, 0] = dx * t1x + dy * t1y + dz * t1z
+                q[k, 1] = dx * t2x + dy * t2y + dz * t2z
+                ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
+                s00 += ru * q[k, 0] + rv * q[k, 1]
+                s01 += ru * q[k, 1] - rv * q[k, 0]
+            ang = np.arctan2(s01, s00)
+            co, si = np.cos(ang), np.sin(ang)
+            for k in range(3):
+                v = vs[k]
+                ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
+                du = co * ru - si * rv - q[k, 0]
+                dv = si * ru + co * rv - q[k, 1]
+                x[v, 0] += du * t1x + dv * t2x
+                x[v, 1] += du * t1y + dv * t2y
+                x[v, 2] += du * t1z + dv * t2z
+        fixes += changed
+        if changed == 0:
+            break
+    return fixes
+
+
 def _smoothstep(t):
     t = np.clip(t, 0.0, 1.0)
     return t * t * (3 - 2 * t)
@@ -251,6 +333,7 @@ class FaceModel:
                 dist = np.linalg.norm(pts - self.eye_centres[e], axis=1)
                 wanted = self.eye_radius + self._eye_limits['gap'] * (3 - layer) / 3.0
                 self.eye_constraint_radius[e, layer] = min(wanted, dist.min() - 0.005)
+        self._build_lid_closure(cfg['eyes'])
         self.prisms = self.triangles.astype(np.int64)
         self.rest_volume = self._prism_volumes(self.rest)
         typical = np.median(np.abs(self.rest_volume))
@@ -262,6 +345,26 @@ class FaceModel:
             np.array([1.0, 1.0, 1.0])
         # the gaps scale with local thickness, like the layers
         self.min_gap_scale = thin
+        ai = cfg['anti_inversion']
+        self.anti_inversion = (float(ai['min_area_ratio']), int(ai['sweeps']), float(ai['min_thickness_ratio']))
+        self.rest_triangle_area = 0.5 * np.linalg.norm(np.cross(rest_skin[self.triangles[:, 1]] - rest_skin[self.triangles[:, 0]],
+                                                                rest_skin[self.triangles[:, 2]] - rest_skin[self.triangles[:, 0]]), axis=1)
+        self.rest_thickness = np.linalg.norm(self.rest[:n] - self.rest[2 * n:], axis=1)
+        # each layer's triangles with their own rest shapes (same tangent frames as the epidermis)
+        self.layer_triangles, self.layer_rest_2d, self.layer_rest_area = [], [], []
+        tri = self.triangles
+        nrm = self.rest_triangle_normals
+        t1 = np.where(np.abs(nrm[:, :1]) < 0.9, np.array([1.0, 0, 0]) - nrm[:, :1] * nrm, np.array([0, 1.0, 0]) - nrm[:, 1:2] * nrm)
+        t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+        t2 = np.cross(nrm, t1)
+        for layer in range(3):
+            r = self.rest[layer * n:(layer + 1) * n]
+            e3 = np.stack([r[tri[:, 1]] - r[tri[:, 0]], r[tri[:, 2]] - r[tri[:, 1]], r[tri[:, 0]] - r[tri[:, 2]]], axis=1)
+            self.layer_triangles.append(np.ascontiguousarray(tri + layer * n))
+            self.layer_rest_2d.append(np.ascontiguousarray(np.stack([np.einsum('tkd,td->tk', e3, t1), np.einsum('tkd,td->tk', e3, t2)], axis=2)))
+            self.layer_rest_area.append(0.5 * np.einsum('td,td->t', np.cross(e3[:, 0], -e3[:, 2]), nrm))
+        share = np.asarray(cfg['muscle_layer_share'], dtype=np.float64)
+        self.muscle_layer_share = share / share.sum()
         self.iterations_per_frame = int(cfg['solver']['iterations_per_frame'])
         self.chebyshev_rho = float(cfg['solver']['chebyshev_rho'])
         self.min_gap_now = self.min_gap * 0.5
@@ -307,6 +410,56 @@ class FaceModel:
         dm = np.sqrt(((rest[:, 0] - mouth_centre[0]) / 3.0) ** 2 + ((rest[:, 1] - mouth_centre[1]) / 1.4) ** 2)
         self.lip_weight = 1.0 - _smoothstep((dm - 0.5) / 0.5)
 
+    def _build_lid_closure(self, eyes):
+        """Blink (AU45): the pretarsal orbicularis closes the upper lid by sliding it down over the eyeball,
+        a rotation about the eye's horizontal axis through its centre (the lid rides on the globe).  Each
+        upper-lid node gets its closed position; the margin turns fully, the lid fold above it less."""
+        n = self.n_surface
+        rest = self.rest[:n]
+        names = self.muscles.names
+        self.blink_muscles = np.array([names.index('orbicularis_oculi_pretarsalis_R'),
+                                       names.index('orbicularis_oculi_pretarsalis_L')])
+        nodes, eyes_of, angles = [], [], []
+        for e, margin in enumerate((159, 386)):
+            c = self.eye_centres[e]
+            upper = np.nonzero((self.eye_node == e) & (self.lid_side > 0))[0]
+            rel = rest[upper] - c
+            radius = np.hypot(rel[:, 1], rel[:, 2])
+            theta = np.arctan2(rel[:, 1], rel[:, 2])
+            target_y = self.eye_line[e] - c[1] + 0.01
+            # angle that brings each node down to the closed-lid line (nodes below it: none)
+            reach = theta - np.arcsin(np.clip(target_y / np.maximum(radius, 1e-6), -1, 1))
+            m = rest[margin] - c
+            full = np.arctan2(m[1], m[2]) - np.arcsin(np.clip(target_y / np.hypot(m[1], m[2]), -1, 1))
+            # fold: full turn within `lid_fold_cm` of the margin height, fading to none at the region edge
+            height = rest[upper, 1] - rest[margin, 1]
+            fade = 1.0 - _smoothstep((height - eyes['lid_fold_cm']) / eyes['lid_fade_cm'])
+            fade *= np.clip(self.lid_weight[upper] / 0.5, 0.0, 1.0)
+            angle = np.clip(np.minimum(reach, full * fade), 0.0, None)
+            keep = angle > 1e-4
+            nodes.append(upper[keep]); eyes_of.append(np.full(keep.sum(), e)); angles.append(angle[keep])
+        self.blink_nodes = np.concatenate(nodes)
+        self.blink_eye = np.concatenate(eyes_of)
+        self.blink_angle = np.concatenate(angles)
+        self.blink_gain = float(eyes['blink_gain'])
+
+    def _apply_blink(self, x, activation):
+        """Blend the upper-lid nodes (all three layers) toward their lid-closed positions for the
+        pretarsal activation a: turned by a * angle, blended in with min(1, gain * a)."""
+        a = activation[self.blink_muscles][self.blink_eye]
+        if not np.any(a > 0):
+            return
+        n = self.n_surface
+        phi = a * self.blink_angle
+        co, si = np.cos(phi), np.sin(phi)
+        blend = np.minimum(1.0, self.blink_gain * a)[:, None]
+        c = self.eye_centres[self.blink_eye]
+        for layer in range(3):
+            v = layer * n + self.blink_nodes
+            rel = self.rest[v] - c
+            target = np.column_stack([rel[:, 0], co * rel[:, 1] - si * rel[:, 2], si * rel[:, 1] + co * rel[:, 2]]) + c
+            x[v] += blend * (target - x[v])
+
     def _build_springs(self, k):
         n = self.n_surface
         tri = self.triangles
@@ -349,7 +502,9 @@ class FaceModel:
         tri = self.triangles
         ei = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]])
         ej = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]])
-        self.membrane_weight = np.full(len(tri), float(k['epidermis_membrane']))
+        # the lips and mouth corners carry most muscle insertions: a stiffer membrane there resists folding
+        lip_t = self.lip_weight[tri].mean(axis=1)
+        self.membrane_weight = float(k['epidermis_membrane']) * (1.0 + float(k['lip_membrane_gain']) * lip_t)
         wm = np.tile(self.membrane_weight, 3)
         rows = np.concatenate([rows, ei, ej, ei, ej])
         cols = np.concatenate([cols, ei, ej, ej, ei])
@@ -434,14 +589,21 @@ class FaceModel:
                           self.membrane_weight, rhs)
             m = self.muscles
             _muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
-                        m.nodes, m.weights, 2 * n, rhs)
+                        m.nodes, m.weights, self.muscle_layer_share, n, rhs)
             _volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
             x_new = self.lu.solve(rhs)
             if k >= 1:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
+            self._apply_blink(x_new, activation)
             _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
+            # last: no constraint may leave an element inverted (the projection moves nodes in-plane)
+            ratio, sweeps, thickness = self.anti_inversion
+            for layer in (2, 1, 0):
+                _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
+                             self.layer_rest_area[layer], ratio, sweeps, self.skull_normal_now, self.rest_thickness,
+                             thickness, n)
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
