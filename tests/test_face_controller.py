@@ -118,5 +118,5 @@ def test_controller_rejects_bad_parameters():
 def test_mse_table_scale():
     source = np.zeros((2, 17))
     transferred = np.full((2, 17), 5.0)
-    assert mse_table(source, transferred, normalize=False)['mean_mse'] == 1.0
-    assert mse_table(source, source, normalize=False)['mean_mse'] == 0.0
+    assert mse_table(source, transferred)['mean_mse'] == 1.0
+    assert mse_table(source, source)['mean_mse'] == 0.0

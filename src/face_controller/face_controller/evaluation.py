@@ -1,6 +1,7 @@
 """Transfer evaluation (thesis Table 4.1): AUs of the source vs AUs re-extracted from the rendered
-transfer, per-AU and mean MSE on intensities divided by 5, with and without per-AU normalization
-and with and without the jaw."""
+transfer, per-AU and mean MSE on intensities divided by 5. The variants differ in how the
+transfer is made (network input normalized per AU over the input set or not, jaw driven or
+held neutral); the score always compares the raw extracted intensities, as the thesis does."""
 import numpy as np
 
 from face_perception.action_units import AU_NAMES
@@ -31,11 +32,9 @@ def transfer_activations(source_aus, network, normalize, use_jaw):
     return activations
 
 
-def mse_table(source_aus, transferred_aus, normalize):
-    """Per-AU and mean MSE of intensities / 5; with `normalize` both sides are normalized first."""
+def mse_table(source_aus, transferred_aus):
+    """Per-AU and mean MSE of intensities / 5."""
     a, b = np.asarray(source_aus), np.asarray(transferred_aus)
-    if normalize:
-        a, b = normalize_set(a), normalize_set(b)
     per_au = ((a - b) / 5.0) ** 2
     table = {au: round(float(v), 4) for au, v in zip(AU_NAMES, per_au.mean(axis=0))}
     return {'mean_mse': round(float(per_au.mean()), 4), 'per_au_mse': table}
@@ -50,7 +49,7 @@ def evaluate_set(source_aus, network, pipeline, variants=VARIANTS):
         detected = np.array([r.success for r in results])
         transferred = np.array([r.au_vector() for r in results])
         scored = detected
-        entry = mse_table(source_aus[scored], transferred[scored], normalize) if scored.any() else {'mean_mse': None}
+        entry = mse_table(source_aus[scored], transferred[scored]) if scored.any() else {'mean_mse': None}
         entry['frames'] = int(len(results))
         entry['transfer_detected'] = int(detected.sum())
         report[name] = entry

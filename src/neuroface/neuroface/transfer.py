@@ -139,9 +139,8 @@ def write_outputs(out, frames, renders, result, names, fps, still):
     if both:
         src = np.array([result.source_results[i].au_vector() for i in both])
         dst = np.array([result.transfer_results[i].au_vector() for i in both])
-        summary['au_mse_unnormalized'] = mse_table(src, dst, normalize=False)
+        summary['au_mse'] = mse_table(src, dst)
         if len(both) >= 2:
-            summary['au_mse_normalized'] = mse_table(src, dst, normalize=True)
             summary['au_correlation'] = {au: (round(float(np.corrcoef(src[:, k], dst[:, k])[0, 1]), 3)
                                               if src[:, k].std() > 0 and dst[:, k].std() > 0 else None)
                                          for k, au in enumerate(AU_NAMES)}
