@@ -1,0 +1,211 @@
+"""Live-graph and offline-transfer benchmark: frames/s and latency (source frame stamp -> rendered
+face `face/image`, whose header carries the source frame's stamp) of `neuroface graph` fed a 640x480
+30 fps video, in one process and with --processes; frames/s of every stage; frames/s of
+`neuroface transfer` on a video. Runs under tools/ros-isolated (re-executes itself there).
+
+Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
+video_source stamps with its wall clock). The probe runs in its own process and also costs CPU.
+Usage: python benchmarks/graph.py [--json] [--seconds 20] [--transfer-frames 150]
+"""
+import argparse
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+WIDTH, HEIGHT, FPS = 640, 480, 30.0
+
+
+def build_input(path):
+    """WolfgangLanger (640x360, 23.98 fps) padded to 640x480 and written frame for frame at 30 fps."""
+    import cv2
+    from neuroface.assets import asset_path
+    capture = cv2.VideoCapture(str(asset_path('WolfgangLanger_Pexels.mp4')))
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*'mp4v'), FPS, (WIDTH, HEIGHT))
+    count = 0
+    while True:
+        ok, bgr = capture.read()
+        if not ok:
+            break
+        h, w = bgr.shape[:2]
+        scale = min(WIDTH / w, HEIGHT / h)
+        bgr = cv2.resize(bgr, (round(w * scale), round(h * scale)))
+        h, w = bgr.shape[:2]
+        top, left = (HEIGHT - h) // 2, (WIDTH - w) // 2
+        bgr = cv2.copyMakeBorder(bgr, top, HEIGHT - h - top, left, WIDTH - w - left, cv2.BORDER_CONSTANT)
+        writer.write(bgr)
+        count += 1
+    capture.release()
+    writer.release()
+    return count
+
+
+class Probe:
+    """Counts messages per stage and keeps face/image latencies (thread-safe, own context)."""
+
+    def __init__(self):
+        import rclpy
+        from rclpy.context import Context
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import qos_profile_sensor_data
+        from sensor_msgs.msg import Image, JointState
+        self.context = Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node('graph_benchmark_probe', context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.lock = threading.Lock()
+        self.measuring = False
+        self.counts = {'camera/image_raw': 0, 'face/action_units': 0, 'face/muscle_activations': 0, 'face/image': 0}
+        self.latencies = []
+        self.first_render = None
+        self.node.create_subscription(Image, 'camera/image_raw', self._counter('camera/image_raw'),
+                                      qos_profile_sensor_data)
+        self.node.create_subscription(JointState, 'face/action_units', self._counter('face/action_units'), 50)
+        self.node.create_subscription(JointState, 'face/muscle_activations',
+                                      self._counter('face/muscle_activations'), 50)
+        self.node.create_subscription(Image, 'face/image', self._on_render, 10)
+
+    def _counter(self, topic):
+        def callback(_):
+            with self.lock:
+                if self.measuring:
+                    self.counts[topic] += 1
+        return callback
+
+    def _on_render(self, msg):
+        received = time.time()
+        with self.lock:
+            if self.first_render is None:
+                self.first_render = time.monotonic()
+            if self.measuring:
+                self.counts['face/image'] += 1
+                self.latencies.append(received - (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9))
+
+    def spin_for(self, seconds, until=None):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.02)
+            if until is not None and until():
+                return True
+        return until() if until is not None else True
+
+    def close(self):
+        import rclpy
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.shutdown(context=self.context)
+
+
+def run_graph(video, processes, seconds, warmup, log_path):
+    import numpy as np
+    command = [str(Path(sys.executable).parent / 'neuroface'), 'graph', '--source', str(video), '--loop']
+    if processes:
+        command.append('--processes')
+    log = open(log_path, 'w')
+    graph = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    probe = Probe()
+    try:
+        started = time.monotonic()
+        if not probe.spin_for(120, lambda: probe.first_render is not None or graph.poll() is not None):
+            raise RuntimeError(f'no rendered frame within 120 s; see {log_path}')
+        if graph.poll() is not None:
+            raise RuntimeError(f'neuroface graph exited {graph.returncode}; see {log_path}')
+        startup_s = probe.first_render - started
+        probe.spin_for(warmup)
+        with probe.lock:
+            probe.measuring = True
+        window_start = time.monotonic()
+        probe.spin_for(seconds)
+        with probe.lock:
+            probe.measuring = False
+        window = time.monotonic() - window_start
+        latencies_ms = np.array(probe.latencies) * 1000.0
+        result = {
+            'mode': 'processes' if processes else 'one process',
+            'command': ' '.join(['neuroface'] + command[1:]),
+            'startup_to_first_render_s': round(startup_s, 1),
+            'window_s': round(window, 1),
+            'frames_per_s': round(probe.counts['face/image'] / window, 2),
+            'latency_ms_median': round(float(np.median(latencies_ms)), 1) if len(latencies_ms) else None,
+            'latency_ms_p90': round(float(np.percentile(latencies_ms, 90)), 1) if len(latencies_ms) else None,
+            'stage_frames_per_s': {topic: round(count / window, 2) for topic, count in probe.counts.items()},
+        }
+        if graph.poll() is not None:
+            result['error'] = f'neuroface graph exited {graph.returncode} during the window'
+        return result
+    finally:
+        probe.close()
+        if graph.poll() is None:
+            os.killpg(graph.pid, signal.SIGINT)
+            try:
+                graph.wait(30)
+            except subprocess.TimeoutExpired:
+                os.killpg(graph.pid, signal.SIGKILL)
+                graph.wait()
+        try:
+            os.killpg(graph.pid, signal.SIGKILL)  # nothing may outlive the benchmark
+        except ProcessLookupError:
+            pass
+        log.close()
+
+
+def run_transfer(video, frames, folder):
+    command = [str(Path(sys.executable).parent / 'neuroface'), 'transfer', str(video), '-o', str(folder / 'transfer'),
+               '--max-frames', str(frames)]
+    start = time.perf_counter()
+    completed = subprocess.run(command, capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if completed.returncode != 0:
+        return {'error': f'exited {completed.returncode}: {completed.stderr[-1500:]}'}
+    return {'command': ' '.join(['neuroface'] + command[1:]).replace(str(folder), '$TMP'), 'frames': frames,
+            'wall_s': round(wall, 1), 'frames_per_s_including_startup': round(frames / wall, 2)}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument('--json', action='store_true', help='print one JSON object only')
+    parser.add_argument('--seconds', type=float, default=20.0, help='measuring window per graph run (default 20)')
+    parser.add_argument('--warmup', type=float, default=3.0, help='seconds after the first render before measuring')
+    parser.add_argument('--transfer-frames', type=int, default=150, help='frames for neuroface transfer (default 150)')
+    parser.add_argument('--skip', choices=['graph', 'transfer'], action='append', default=[])
+    args = parser.parse_args()
+
+    if os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') != 'LOCALHOST':
+        os.execv(str(REPO / 'tools' / 'ros-isolated'),
+                 [str(REPO / 'tools' / 'ros-isolated'), sys.executable, os.path.abspath(__file__)] + sys.argv[1:])
+
+    folder = Path(tempfile.mkdtemp(prefix='neuroface-bench-graph-'))
+    try:
+        video = folder / 'input_640x480_30fps.mp4'
+        frames = build_input(video)
+        result = {'input': {'video': 'WolfgangLanger_Pexels.mp4 padded to 640x480, written at 30 fps',
+                            'width': WIDTH, 'height': HEIGHT, 'fps': FPS, 'frames': frames, 'loop': True},
+                  'cpu_cores': os.cpu_count(),
+                  'latency': 'probe receive time (wall) - face/image header stamp (= source frame stamp, wall)'}
+        if 'graph' not in args.skip:
+            result['graph'] = []
+            for processes in (False, True):
+                log_path = folder / f'graph-{"processes" if processes else "composed"}.log'
+                try:
+                    result['graph'].append(run_graph(video, processes, args.seconds, args.warmup, log_path))
+                except RuntimeError as error:
+                    result['graph'].append({'mode': 'processes' if processes else 'one process', 'error': str(error),
+                                            'log_tail': log_path.read_text()[-1500:]})
+        if 'transfer' not in args.skip:
+            result['transfer'] = run_transfer(video, args.transfer_frames, folder)
+        result['targets'] = {'graph_frames_per_s': '>= 25', 'latency_ms': '<= 100', 'transfer_frames_per_s': '>= 15'}
+        print(json.dumps(result) if args.json else json.dumps(result, indent=2))
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+if __name__ == '__main__':
+    main()
