@@ -35,7 +35,7 @@ def speed(frames):
 
 def agreement_tables():
     from face_perception import calibrate
-    from face_perception.action_units import AU_NAMES, AUMapping
+    from face_perception.action_units import AUMapping
     from neuroface.paths import config_dir
     samples = calibrate.collect(calibrate.REFERENCE_DIR)
     shipped = yaml.safe_load((config_dir() / 'perception' / 'au_mapping.yaml').read_text())
@@ -48,13 +48,7 @@ def agreement_tables():
         for i, s in enumerate(samples):
             if s['input'] == held_out:
                 predictions[i] = mapping(s['features'])
-    cross = {}
-    for au in AU_NAMES:
-        a = np.array([p[au] for p in predictions])
-        b = np.array([s['openface'][f'{au}_r'] for s in samples])
-        r = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else float('nan')
-        cross[au] = {'pearson_r': round(r, 3), 'mae': round(float(np.abs(a - b).mean()), 3)}
-    return len(samples), in_sample, cross
+    return len(samples), in_sample, calibrate.agreement_of(predictions, samples)
 
 
 def main():

@@ -102,9 +102,14 @@ def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
 
 def agreement(samples, mapping_config):
     """Per-AU Pearson r and MAE (0-5 scale) of the mapping against OpenFace over `samples`."""
-    from face_perception.action_units import AU_NAMES, AUMapping
+    from face_perception.action_units import AUMapping
     mapping = AUMapping(mapping_config)
-    ours = [mapping(s['features']) for s in samples]
+    return agreement_of([mapping(s['features']) for s in samples], samples)
+
+
+def agreement_of(ours, samples):
+    """Per-AU Pearson r and MAE of AU dicts `ours` against the OpenFace rows of `samples`."""
+    from face_perception.action_units import AU_NAMES
     table = {}
     for au in AU_NAMES:
         a = np.array([o[au] for o in ours])
