@@ -102,9 +102,12 @@ def test_no_face_stretch_reports_success_zero(scenario):
     assert failures >= 0.5 * checks.NO_FACE_FRAMES, f'only {failures} success=0 frames for a 2 s no-face stretch'
 
 
-@pytest.mark.parametrize('au', ['AU12', 'AU26'])
+# The input (crying, then laughing) moves AU06 and AU12 over 0-3; its jaw barely moves (our AU26
+# stays within 0.48-0.60 on it), so AU26 would measure noise.
+@pytest.mark.parametrize('au', ['AU06', 'AU12'])
 def test_rendered_aus_follow_the_source(scenario, au):
     pairs = checks.paired(scenario['recorder'], scenario['rendered'], au)
+    assert np.ptp(pairs[:, 0]) > 1.0, f'{au} hardly varies in the source: the check would measure noise'
     r = checks.correlation(pairs)
     assert r > 0.4, f'{au}: correlation of source and rendered intensities {r:.2f} over {len(pairs)} frames'
 
