@@ -3,7 +3,9 @@ face `face/image`, whose header carries the source frame's stamp) of `neuroface 
 30 fps video, in one process and with --processes; frames/s of every stage; frames/s of
 `neuroface transfer` on a video. Runs under tools/ros-isolated (re-executes itself there).
 
-Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
+face/image is rendered at the simulator's frame_rate_hz (25, simulation time) with the stamp of the
+latest activation it applied, so its rate is capped at 25/s; distinct source stamps among the
+renders say how many input frames reached the face. Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
 video_source stamps with its wall clock). The probe runs in its own process and also costs CPU.
 Usage: python benchmarks/graph.py [--json] [--seconds 20] [--transfer-frames 150]
 """
@@ -65,7 +67,12 @@ class Probe:
         self.measuring = False
         self.counts = {'camera/image_raw': 0, 'face/action_units': 0, 'face/muscle_activations': 0, 'face/image': 0}
         self.latencies = []
+        self.render_stamps = set()
+        self.sim_stamped_renders = 0  # rendered before any activation arrived: header holds sim time
+        self.clock = []
         self.first_render = None
+        from rosgraph_msgs.msg import Clock
+        self.node.create_subscription(Clock, '/clock', self._on_clock, 10)
         self.node.create_subscription(Image, 'camera/image_raw', self._counter('camera/image_raw'),
                                       qos_profile_sensor_data)
         self.node.create_subscription(JointState, 'face/action_units', self._counter('face/action_units'), 50)
@@ -87,7 +94,17 @@ class Probe:
                 self.first_render = time.monotonic()
             if self.measuring:
                 self.counts['face/image'] += 1
-                self.latencies.append(received - (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9))
+                stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                if stamp < 1e9:
+                    self.sim_stamped_renders += 1
+                    return
+                self.latencies.append(received - stamp)
+                self.render_stamps.add(stamp)
+
+    def _on_clock(self, msg):
+        with self.lock:
+            if self.measuring:
+                self.clock.append((time.monotonic(), msg.clock.sec + msg.clock.nanosec * 1e-9))
 
     def spin_for(self, seconds, until=None):
         end = time.monotonic() + seconds
@@ -137,6 +154,11 @@ def run_graph(video, processes, seconds, warmup, log_path):
             'latency_ms_median': round(float(np.median(latencies_ms)), 1) if len(latencies_ms) else None,
             'latency_ms_p90': round(float(np.percentile(latencies_ms, 90)), 1) if len(latencies_ms) else None,
             'stage_frames_per_s': {topic: round(count / window, 2) for topic, count in probe.counts.items()},
+            'distinct_source_frames_rendered_per_s': round(len(probe.render_stamps) / window, 2),
+            'renders_without_source_stamp': probe.sim_stamped_renders,
+            'simulator_real_time_factor': (round((probe.clock[-1][1] - probe.clock[0][1]) /
+                                                 (probe.clock[-1][0] - probe.clock[0][0]), 3)
+                                           if len(probe.clock) > 1 else None),
         }
         if graph.poll() is not None:
             result['error'] = f'neuroface graph exited {graph.returncode} during the window'
