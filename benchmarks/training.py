@@ -24,7 +24,16 @@ def timed(command):
     seconds = time.perf_counter() - start
     if completed.returncode != 0:
         raise RuntimeError(f'{" ".join(command)} exited {completed.returncode}:\n{completed.stderr[-3000:]}')
-    return seconds, completed.stdout + completed.stderr
+    return seconds, completed.stdout
+
+
+def train_summary(stdout):
+    """The figures `neuroface train` prints as its last line (JSON), without the temporary paths."""
+    try:
+        summary = json.loads(stdout.strip().splitlines()[-1])
+    except (IndexError, ValueError):
+        return {}
+    return {k: v for k, v in summary.items() if k not in ('weights', 'plot')}
 
 
 def main():
@@ -55,7 +64,7 @@ def main():
             'generate': {'pairs': args.count, 'wall_s': round(generate_s, 1),
                          'pairs_per_s': round(args.count / generate_s, 2)},
             'train': {'pairs': args.count, 'epochs': args.epochs or 'config/face_controller/network.yaml',
-                      'wall_s': round(train_s, 1), 'log_tail': train_log.strip().splitlines()[-1:]},
+                      'wall_s': round(train_s, 1), **train_summary(train_log)},
         }
         if args.count != FULL_COUNT:
             result[f'generate_{FULL_COUNT}_pairs_wall_s_extrapolated'] = round(generate_s * FULL_COUNT / args.count, 0)
