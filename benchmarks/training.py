@@ -52,12 +52,21 @@ def main():
         generate = [neuroface, 'generate', str(dataset), '--count', str(args.count)]
         if args.workers:
             generate += ['--workers', str(args.workers)]
-        generate_s, _ = timed(generate)
+        try:
+            generate_s, _ = timed(generate)
+        except RuntimeError as error:
+            print(json.dumps({'generate': {'pairs': args.count, 'error': str(error)[-1500:]}}))
+            return 1
         weights = folder / 'network' / 'expression_network.npz'
         train = [neuroface, 'train', str(dataset), '-o', str(weights)]
         if args.epochs:
             train += ['--epochs', str(args.epochs)]
-        train_s, train_log = timed(train)
+        try:
+            train_s, train_log = timed(train)
+        except RuntimeError as error:
+            print(json.dumps({'generate': {'pairs': args.count, 'wall_s': round(generate_s, 1)},
+                              'train': {'error': str(error)[-1500:]}}))
+            return 1
         result = {
             'cpu_cores': os.cpu_count(),
             'workers': args.workers or os.cpu_count(),
@@ -78,4 +87,4 @@ def main():
 
 
 if __name__ == '__main__':
-    main()
+    sys.exit(main())
