@@ -32,6 +32,7 @@ def test_mesh_opened_and_subdivided(model):
 def _check(model, reference):
     x = model.x
     assert np.all(np.isfinite(x))
+    assert model.inverted_elements() == 0
     # bounded displacement relative to where the skull (jaw included) carries the rest shape, in cm
     carried = reference + np.tile(model.skull - model.rest_skull, (3, 1))
     assert np.abs(x - carried).max() < 2.5
@@ -58,9 +59,13 @@ def test_random_activations_stable(model):
         _check(model, rest)
 
 
-@pytest.mark.xfail(reason='mouth-corner triangles still fold under strong lip muscles (see docs/face.md)', strict=False)
 def test_no_inverted_elements(model):
-    for a in (neutral_activation(), np.ones(len(ACTUATOR_NAMES)), activation_from_dict({'zygomaticus_major': 1.0})):
+    vectors = [neutral_activation(), np.ones(len(ACTUATOR_NAMES)), activation_from_dict({'zygomaticus_major': 1.0}),
+               activation_from_dict({'jaw_rotation': 1.0})]
+    for pair in ('risorius', 'depressor_anguli_oris', 'buccinator', 'platysma', 'corrugator_supercilii',
+                 'orbicularis_oculi_pretarsalis'):
+        vectors.append(activation_from_dict({pair: 1.0}))
+    for a in vectors:
         model.reset()
         model.settle(a)
         assert model.inverted_elements() == 0

@@ -14,17 +14,17 @@ muscles:
   - {name: frontalis_lateralis, type: linear, aus: [AU02], attachment: {landmark: 67, offset: [-0.6, 3.0, -1.8], depth: 0.6},
      insertion: {landmark: 105, offset: [-0.6, 0.0, -0.2]}, width: 1.4, reach: 0.15, force: 2.4}
   - {name: corrugator_supercilii, type: linear, aus: [AU04], attachment: {landmark: 168, offset: [-0.5, 0.6, -0.6], depth: 0.6},
-     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.2, reach: 0.25, force: 6.0}
-  - {name: depressor_supercilii, type: linear, aus: [AU04], attachment: {landmark: 6, offset: [-0.7, -0.3, -0.5], depth: 0.5},
-     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 6.0}
+     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 10.0}
+  - {name: depressor_supercilii, type: linear, aus: [AU04], attachment: {landmark: 6, offset: [-0.7, -1.0, -0.5], depth: 0.5},
+     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 12.0}
   - {name: procerus, type: linear, aus: [AU04, AU09], attachment: {landmark: 197, offset: [-0.35, 0.0, 0.0], depth: 0.5},
      insertion: {landmark: 9, offset: [-0.45, -0.2, 0.0]}, width: 0.8, reach: 0.3, force: 5.0}
   - {name: levator_palpebrae_superioris, type: linear, aus: [AU05], attachment: {landmark: 159, offset: [0.0, 0.8, -3.0], depth: 0.0},
      insertion: {landmark: 159, offset: [0.0, 0.0, 0.0]}, width: 1.1, reach: 0.05, force: 1.0}
   - {name: orbicularis_oculi_orbitalis, type: sphincter, aus: [AU06], centre: {landmarks: [33, 133], offset: [0.0, 0.5, 0.0]},
-     semi_axes: [2.6, 2.3], ring: [0.55, 1.0], pull: [0.35, 1.0, 0.2], force: 3.0}
+     semi_axes: [2.6, 2.6], ring: [0.55, 1.3], pull: [0.35, 1.0, 0.2], force: 5.0}
   - {name: orbicularis_oculi_palpebralis, type: sphincter, aus: [AU07], centre: {landmarks: [33, 133], offset: [0.0, 0.4, 0.0]},
-     semi_axes: [1.8, 1.4], ring: [0.2, 0.75], pull: [0.2, 1.0, 0.0], force: 5.0}
+     semi_axes: [1.8, 1.4], ring: [0.2, 0.75], pull: [0.2, 1.0, 0.0], force: 0.6}
   - {name: orbicularis_oculi_pretarsalis, type: sphincter, aus: [AU45], centre: {landmarks: [159, 145], offset: [0.0, -0.06, 0.0]},
      semi_axes: [1.5, 0.75], ring: [0.0, 0.7], pull: [0.0, 1.0, 0.0], force: 2.5}
   - {name: levator_labii_superioris_alaeque_nasi, type: linear, aus: [AU09], attachment: {landmark: 133, offset: [0.6, -0.3, 0.0], depth: 0.5},
@@ -34,23 +34,23 @@ muscles:
   - {name: zygomaticus_minor, type: linear, aus: [AU10, AU11], attachment: {landmark: 117, offset: [0.0, -0.3, 0.0], depth: 0.6},
      insertion: {landmark: 40, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.25, force: 1.8}
   - {name: zygomaticus_major, type: linear, aus: [AU12, AU06], attachment: {landmark: 227, offset: [0.6, 0.0, 0.8], depth: 0.6},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 5.0}
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 8.0}
   - {name: levator_anguli_oris, type: linear, aus: [AU12, AU13], attachment: {landmark: 203, offset: [0.0, 0.4, 0.0], depth: 0.6},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.2, force: 1.8}
   - {name: buccinator, type: linear, aus: [AU14], attachment: {landmark: 177, offset: [0.8, -1.6, 1.0], depth: 0.8},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.15, force: 6.0}
   - {name: risorius, type: linear, aus: [AU20], attachment: {landmark: 132, offset: [0.8, -1.8, 1.5], depth: 0.4},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.15, force: 6.0}
-  - {name: depressor_anguli_oris, type: linear, aus: [AU15], attachment: {landmark: 149, offset: [0.0, 0.0, 0.0], depth: 0.6},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.2, force: 7.0}
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.15, force: 10.0}
+  - {name: depressor_anguli_oris, type: linear, aus: [AU15], attachment: {landmark: 149, offset: [-0.8, 0.0, 0.0], depth: 0.6},
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.6, reach: 0.1, force: 22.0}
   - {name: depressor_labii_inferioris, type: linear, aus: [AU16, AU25], attachment: {landmark: 176, offset: [0.3, 0.0, 0.0], depth: 0.6},
      insertion: {landmark: 181, offset: [0.2, 0.0, 0.0]}, width: 0.9, reach: 0.3, force: 2.8}
   - {name: mentalis, type: linear, aus: [AU17], attachment: {landmark: 18, offset: [-0.3, -0.1, -0.6], depth: 0.6},
      insertion: {landmark: 199, offset: [-0.4, 0.0, 0.0]}, width: 1.0, reach: 0.4, force: 8.0}
   - {name: platysma, type: linear, aus: [AU20, AU25], attachment: {landmark: 136, offset: [-0.5, -4.0, -0.5], depth: 0.3},
-     insertion: {landmark: 146, offset: [0.0, -0.4, 0.0]}, width: 1.4, reach: 0.15, force: 5.0}
+     insertion: {landmark: 146, offset: [0.0, -0.4, 0.0]}, width: 1.4, reach: 0.15, force: 8.0}
   - {name: orbicularis_oris_peripheralis, type: sphincter, aus: [AU23, AU18], centre: {landmarks: [13, 14], offset: [0.0, 0.0, 0.0]},
-     semi_axes: [3.2, 2.2], ring: [0.3, 1.0], pull: [0.3, 1.0, 0.0], force: 5.0}
+     semi_axes: [3.2, 2.2], ring: [0.3, 1.0], pull: [-0.4, 1.0, 0.0], force: 2.5, saturation_cm: 0.5}
   - {name: orbicularis_oris_marginalis, type: sphincter, aus: [AU24, AU23], centre: {landmarks: [13, 14], offset: [0.0, 0.0, 0.0]},
      semi_axes: [2.8, 1.3], ring: [0.15, 0.8], pull: [0.2, 1.0, 0.0], force: 2.4}
   - {name: incisivus_labii_superioris, type: linear, aus: [AU18], attachment: {landmark: 37, offset: [0.0, 0.3, -0.5], depth: 0.6},

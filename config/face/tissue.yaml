@@ -24,8 +24,9 @@ muscle_layer_share: [0.3, 0.3, 0.4]   # muscle force on epidermis, dermal-fatty,
 anti_inversion:                # projection after each iteration (strain limiting, position-based)
   min_area_ratio: 0.15         # an epidermis triangle whose area (signed, about its rest normal) falls below
                                # this fraction of rest is reset to the closest rotation of its rest shape
-  sweeps: 20
-  min_thickness_ratio: 0.6     # epidermis stays this fraction of its rest depth above the fascia
+  sweeps: 60
+  min_thickness_ratio: 0.6     # epidermis stays this fraction of its rest depth above the fascia ...
+  max_shear_ratio: 0.8         # ... and slides over it by at most this many rest depths
 volume:
   stiffness: 0.6               # volume-preservation force per unit relative volume change
 skull:

@@ -129,7 +129,7 @@ class MuscleSet:
                     self.kind[k] = 1
                     self.point[k] = centre
                     self.pull[k] = spec['pull']
-                    self.scale[k] = ay
+                    self.scale[k] = float(spec.get('saturation_cm', ay))
                     self.insertion[k] = centre
                 self.force[k] = spec['force']
                 nz = np.nonzero(w > 1e-3)[0]

@@ -209,12 +209,13 @@ def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radiu
 
 @numba.njit(cache=True)
 def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, sweeps, node_normal, rest_thickness,
-                 min_thickness, n_surface):
+                 min_thickness, max_shear, n_surface):
     """Anti-inversion projection (position-based strain limiting): (1) an epidermis triangle whose signed
     area about its reference normal drops below `min_ratio` x rest is replaced, in its tangent plane, by the
     closest proper rotation of its rest shape about its centroid (normal components kept); a few
     Gauss-Seidel sweeps settle neighbours; (0, first) each epidermis node is kept `min_thickness` x its rest depth
-    above its fascia node along the surface normal, so no prism turns inside out.  Returns fixes made."""
+    above its fascia node along the surface normal and slides over it by at most `max_shear` x that depth,
+    so no prism turns inside out (min_thickness <= -1 skips this part).  Returns fixes made."""
     fixes = 0
     fo = 2 * n_surface
     for i in range(n_surface):
@@ -225,6 +226,18 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             d = 0.5 * (need - h)
             x[i, 0] += d * nx; x[i, 1] += d * ny; x[i, 2] += d * nz
             x[fo + i, 0] -= d * nx; x[fo + i, 1] -= d * ny; x[fo + i, 2] -= d * nz
+            h = need
+            fixes += 1
+        # shear limit: the skin slides over the fascia by at most max_shear x its rest depth
+        tx = x[i, 0] - x[fo + i, 0] - h * nx
+        ty = x[i, 1] - x[fo + i, 1] - h * ny
+        tz = x[i, 2] - x[fo + i, 2] - h * nz
+        shear = np.sqrt(tx * tx + ty * ty + tz * tz)
+        limit = max_shear * rest_thickness[i]
+        if shear > limit and min_thickness > -1.0:
+            f = 0.5 * (shear - limit) / shear
+            x[i, 0] -= f * tx; x[i, 1] -= f * ty; x[i, 2] -= f * tz
+            x[fo + i, 0] += f * tx; x[fo + i, 1] += f * ty; x[fo + i, 2] += f * tz
             fixes += 1
     for sweep in range(sweeps):
         changed = 0
@@ -278,6 +291,48 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
                 x[v, 0] += du * t1x + dv * t2x
                 x[v, 1] += du * t1y + dv * t2y
                 x[v, 2] += du * t1z + dv * t2z
+        fixes += changed
+        if changed == 0:
+            break
+    return fixes
+
+
+@numba.njit(cache=True)
+def _prism_fix(x, prisms, checked, reference_normal, rest_volume, min_ratio, sweeps, n_surface):
+    """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
+    rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
+    reference normal (rigid translations, so neither triangle changes shape)."""
+    fo = 2 * n_surface
+    fixes = 0
+    for sweep in range(sweeps):
+        changed = 0
+        for t in range(len(prisms)):
+            if not checked[t]:
+                continue
+            a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
+            e1 = x[b] - x[a]
+            e2 = x[c] - x[a]
+            f1 = x[fo + b] - x[fo + a]
+            f2 = x[fo + c] - x[fo + a]
+            sx = e1[1] * e2[2] - e1[2] * e2[1] + f1[1] * f2[2] - f1[2] * f2[1]
+            sy = e1[2] * e2[0] - e1[0] * e2[2] + f1[2] * f2[0] - f1[0] * f2[2]
+            sz = e1[0] * e2[1] - e1[1] * e2[0] + f1[0] * f2[1] - f1[1] * f2[0]
+            hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
+            hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
+            hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
+            volume = 0.25 * (sx * hx + sy * hy + sz * hz)
+            target = min_ratio * rest_volume[t]
+            if volume >= target:
+                continue
+            n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
+            rate = 0.5 * (sx * n0 + sy * n1 + sz * n2)
+            if rate <= 1e-12:
+                continue
+            d = (target - volume) / rate * 1.05
+            for v in (a, b, c):
+                x[v, 0] += d * n0; x[v, 1] += d * n1; x[v, 2] += d * n2
+                x[fo + v, 0] -= d * n0; x[fo + v, 1] -= d * n1; x[fo + v, 2] -= d * n2
+            changed += 1
         fixes += changed
         if changed == 0:
             break
@@ -346,7 +401,8 @@ class FaceModel:
         # the gaps scale with local thickness, like the layers
         self.min_gap_scale = thin
         ai = cfg['anti_inversion']
-        self.anti_inversion = (float(ai['min_area_ratio']), int(ai['sweeps']), float(ai['min_thickness_ratio']))
+        self.anti_inversion = (float(ai['min_area_ratio']), int(ai['sweeps']), float(ai['min_thickness_ratio']),
+                               float(ai['max_shear_ratio']))
         self.rest_triangle_area = 0.5 * np.linalg.norm(np.cross(rest_skin[self.triangles[:, 1]] - rest_skin[self.triangles[:, 0]],
                                                                 rest_skin[self.triangles[:, 2]] - rest_skin[self.triangles[:, 0]]), axis=1)
         self.rest_thickness = np.linalg.norm(self.rest[:n] - self.rest[2 * n:], axis=1)
@@ -599,11 +655,19 @@ class FaceModel:
             _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
             # last: no constraint may leave an element inverted (the projection moves nodes in-plane)
-            ratio, sweeps, thickness = self.anti_inversion
-            for layer in (2, 1, 0):
+            ratio, sweeps, thickness, max_shear = self.anti_inversion
+            for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
                 _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
                              self.layer_rest_area[layer], ratio, sweeps, self.skull_normal_now, self.rest_thickness,
-                             thickness, n)
+                             thickness if layer == 2 else -1e9, max_shear, n)
+            for _ in range(4):          # prisms and skin triangles until neither needs a fix
+                fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
+                                   ratio, sweeps, n)
+                fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
+                                      self.layer_rest_area[0], ratio, sweeps, self.skull_normal_now,
+                                      self.rest_thickness, -1e9, max_shear, n)
+                if fixed == 0:
+                    break
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
