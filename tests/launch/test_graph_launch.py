@@ -176,10 +176,13 @@ class TestGraphScenario(unittest.TestCase):
                                 f'only {failures} success=0 frames for a 2 s no-face stretch')
 
     def test_40_rendered_aus_follow_the_source(self, scenario):
+        # AU06 and AU12, as tests/test_graph.py: the input moves them over 0-3; its AU26 is flat (noise)
         scenario = self._scenario(scenario)
-        for au in ('AU12', 'AU26'):
+        for au in ('AU06', 'AU12'):
             with self.subTest(au=au):
                 pairs = checks.paired(scenario['recorder'], scenario['rendered'], au)
+                self.assertGreater(np.ptp(pairs[:, 0]), 1.0,
+                                   f'{au} hardly varies in the source: the check would measure noise')
                 r = checks.correlation(pairs)
                 self.assertGreater(r, 0.4, f'{au}: correlation of source and rendered intensities {r:.2f} '
                                            f'over {len(pairs)} frames')
