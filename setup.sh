@@ -50,7 +50,7 @@ cat > "$ENVFILE.part" <<ENVEOF
 export AMENT_PREFIX_PATH="$ROOT/.venv\${AMENT_PREFIX_PATH:+:\$AMENT_PREFIX_PATH}"
 export RMW_IMPLEMENTATION="\${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
 # 16 MB shared-memory segment: a 640x480 frame in one piece (config/fastdds.xml)
-export FASTRTPS_DEFAULT_PROFILES_FILE="\${FASTRTPS_DEFAULT_PROFILES_FILE:-$ROOT/config/fastdds.xml}"
+export FASTDDS_DEFAULT_PROFILES_FILE="\${FASTDDS_DEFAULT_PROFILES_FILE:-$ROOT/config/fastdds.xml}"
 export PYOPENGL_PLATFORM="\${PYOPENGL_PLATFORM:-egl}"
 export GLOG_minloglevel="\${GLOG_minloglevel:-2}"
 ENVEOF

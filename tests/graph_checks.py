@@ -63,10 +63,12 @@ class GraphRecorder:
         return callback
 
     def _count_joint_state(self, _):
-        self.joint_states += 1
+        with self.lock:
+            self.joint_states += 1
 
     def _count_camera(self, _):
-        self.camera_frames += 1
+        with self.lock:
+            self.camera_frames += 1
 
 
 def source_series(recorder, au_names):
@@ -118,3 +120,58 @@ def yaw_pairs(recorder, rendered):
         source_yaw = euler_xyz(quat_to_matrix((q.w, q.x, q.y, q.z)))[1]
         pairs.append((source_yaw, result.pose_euler[1]))
     return np.array(pairs)
+
+
+# ---- judgements: each returns the list of problems found (empty = pass), so that the pytest and
+# the launch_testing versions only assert that the list is empty.
+
+# The input (crying, then laughing) moves AU06 and AU12 over 0-3; its jaw barely moves (our AU26
+# stays within 0.48-0.60 on it), so AU26 would measure noise.
+CORRELATED_AUS = ('AU06', 'AU12')
+MIN_AU_CORRELATION = 0.4
+MIN_YAW_CORRELATION = 0.5
+MAX_MEDIAN_YAW_ERROR_DEG = 12.0
+
+
+def flow_problems(recorder, rendered, frames):
+    problems = []
+    if recorder.camera_frames < 0.8 * frames:
+        problems.append(f'only {recorder.camera_frames} of {frames} camera frames arrived')
+    if len(recorder.aus) < 0.6 * frames:
+        problems.append(f'au_extractor answered {len(recorder.aus)} of {frames} frames')
+    if len(recorder.activations) < 0.6 * len(recorder.aus):
+        problems.append(f'{len(recorder.activations)} activation messages for {len(recorder.aus)} AU messages')
+    if len(rendered) < 50:
+        problems.append(f'only {len(rendered)} rendered faces')
+    elif np.mean([r.success for r in rendered.values()]) <= 0.95:
+        problems.append(f'face detected in only {np.mean([r.success for r in rendered.values()]):.0%} of renders')
+    return problems
+
+
+def no_face_problems(recorder):
+    from face_perception.action_units import AU_NAMES
+    failures = sum(not success for success, _ in source_series(recorder, AU_NAMES).values())
+    if failures < 0.5 * NO_FACE_FRAMES:
+        return [f'only {failures} success=0 frames for a {NO_FACE_FRAMES}-frame no-face stretch']
+    return []
+
+
+def au_following_problems(recorder, rendered, au):
+    pairs = paired(recorder, rendered, au)
+    if len(pairs) == 0 or np.ptp(pairs[:, 0]) <= 1.0:
+        return [f'{au} hardly varies in the source: the check would measure noise']
+    r = correlation(pairs)
+    if not r > MIN_AU_CORRELATION:
+        return [f'{au}: correlation of source and rendered intensities {r:.2f} over {len(pairs)} frames']
+    return []
+
+
+def yaw_problems(recorder, rendered):
+    pairs = yaw_pairs(recorder, rendered)
+    r = correlation(pairs)
+    problems = []
+    if not r > MIN_YAW_CORRELATION:
+        problems.append(f'yaw correlation {r:.2f} over {len(pairs)} frames')
+    if len(pairs) and np.median(np.abs(pairs[:, 0] - pairs[:, 1])) >= np.deg2rad(MAX_MEDIAN_YAW_ERROR_DEG):
+        problems.append(f'median yaw error {np.rad2deg(np.median(np.abs(pairs[:, 0] - pairs[:, 1]))):.1f} deg')
+    return problems

@@ -8,7 +8,6 @@ import os
 import signal
 import time
 
-import numpy as np
 import pytest
 
 import graph_checks as checks
@@ -87,33 +86,21 @@ def test_every_node_survives(scenario):
 
 
 def test_frames_flow_through_the_graph(scenario):
-    recorder = scenario['recorder']
-    assert recorder.camera_frames >= 0.8 * scenario['frames']
-    assert len(recorder.aus) >= 0.6 * scenario['frames'], 'au_extractor answered too few frames'
-    assert len(recorder.activations) >= 0.6 * len(recorder.aus)
-    assert len(scenario['rendered']) >= 50
-    assert np.mean([r.success for r in scenario['rendered'].values()]) > 0.95, 'rendered face not detected'
+    problems = checks.flow_problems(scenario['recorder'], scenario['rendered'], scenario['frames'])
+    assert not problems, problems
 
 
 def test_no_face_stretch_reports_success_zero(scenario):
-    from face_perception.action_units import AU_NAMES
-    series = checks.source_series(scenario['recorder'], AU_NAMES)
-    failures = sum(not success for success, _ in series.values())
-    assert failures >= 0.5 * checks.NO_FACE_FRAMES, f'only {failures} success=0 frames for a 2 s no-face stretch'
+    problems = checks.no_face_problems(scenario['recorder'])
+    assert not problems, problems
 
 
-# The input (crying, then laughing) moves AU06 and AU12 over 0-3; its jaw barely moves (our AU26
-# stays within 0.48-0.60 on it), so AU26 would measure noise.
-@pytest.mark.parametrize('au', ['AU06', 'AU12'])
+@pytest.mark.parametrize('au', checks.CORRELATED_AUS)
 def test_rendered_aus_follow_the_source(scenario, au):
-    pairs = checks.paired(scenario['recorder'], scenario['rendered'], au)
-    assert np.ptp(pairs[:, 0]) > 1.0, f'{au} hardly varies in the source: the check would measure noise'
-    r = checks.correlation(pairs)
-    assert r > 0.4, f'{au}: correlation of source and rendered intensities {r:.2f} over {len(pairs)} frames'
+    problems = checks.au_following_problems(scenario['recorder'], scenario['rendered'], au)
+    assert not problems, problems
 
 
 def test_head_follows_source_yaw(scenario):
-    pairs = checks.yaw_pairs(scenario['recorder'], scenario['rendered'])
-    r = checks.correlation(pairs)
-    assert r > 0.5, f'yaw correlation {r:.2f} over {len(pairs)} frames'
-    assert np.median(np.abs(pairs[:, 0] - pairs[:, 1])) < np.deg2rad(12)
+    problems = checks.yaw_problems(scenario['recorder'], scenario['rendered'])
+    assert not problems, problems

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from neck_controller.evaluation import gravity_hold, push_response, step_response
-from neck_controller.model import build_model, load_spec
+from neck_controller.model import build_model
 from neck_controller.muscles import HillMuscles
 from neck_controller.reflex import ReflexController
 from neck_controller.simulation import NeckSimulation

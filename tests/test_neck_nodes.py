@@ -28,7 +28,6 @@ def test_nodes_turn_the_head_at_25_hz_of_sim_time():
         diags = []; probe.create_subscription(DiagnosticArray, '/neck/reflex/diagnostics', diags.append, 10)
         ex = SingleThreadedExecutor()
         for n in (vol, ref, probe): ex.add_node(n)
-        import time
         for _ in range(20): ex.spin_once(timeout_sec=0.05)
         q = QuaternionStamped(); yaw = np.deg2rad(30); q.quaternion.w = np.cos(yaw/2); q.quaternion.z = np.sin(yaw/2)
         tg_pub.publish(q)

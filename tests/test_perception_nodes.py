@@ -1,6 +1,5 @@
 """face_perception nodes as their own processes, talking to this test over DDS (loopback only)."""
 import array
-import time
 
 import numpy as np
 import pytest

@@ -25,7 +25,6 @@ import launch  # noqa: E402
 import launch_testing  # noqa: E402
 import launch_testing.actions  # noqa: E402
 import launch_testing.asserts  # noqa: E402
-import numpy as np  # noqa: E402
 from launch.actions import IncludeLaunchDescription, RegisterEventHandler  # noqa: E402
 from launch.event import Event  # noqa: E402
 from launch.event_handler import EventHandler  # noqa: E402
@@ -160,39 +159,20 @@ class TestGraphScenario(unittest.TestCase):
 
     def test_20_frames_flow_through_the_graph(self, scenario):
         scenario = self._scenario(scenario)
-        recorder = scenario['recorder']
-        self.assertGreaterEqual(recorder.camera_frames, 0.8 * scenario['frames'])
-        self.assertGreaterEqual(len(recorder.aus), 0.6 * scenario['frames'], 'au_extractor answered too few frames')
-        self.assertGreaterEqual(len(recorder.activations), 0.6 * len(recorder.aus))
-        self.assertGreaterEqual(len(scenario['rendered']), 50)
-        self.assertGreater(np.mean([r.success for r in scenario['rendered'].values()]), 0.95,
-                           'rendered face not detected')
+        self.assertEqual(checks.flow_problems(scenario['recorder'], scenario['rendered'], scenario['frames']), [])
 
     def test_30_no_face_stretch_reports_success_zero(self, scenario):
-        from face_perception.action_units import AU_NAMES
-        series = checks.source_series(self._scenario(scenario)['recorder'], AU_NAMES)
-        failures = sum(not success for success, _ in series.values())
-        self.assertGreaterEqual(failures, 0.5 * checks.NO_FACE_FRAMES,
-                                f'only {failures} success=0 frames for a 2 s no-face stretch')
+        self.assertEqual(checks.no_face_problems(self._scenario(scenario)['recorder']), [])
 
     def test_40_rendered_aus_follow_the_source(self, scenario):
-        # AU06 and AU12, as tests/test_graph.py: the input moves them over 0-3; its AU26 is flat (noise)
         scenario = self._scenario(scenario)
-        for au in ('AU06', 'AU12'):
+        for au in checks.CORRELATED_AUS:
             with self.subTest(au=au):
-                pairs = checks.paired(scenario['recorder'], scenario['rendered'], au)
-                self.assertGreater(np.ptp(pairs[:, 0]), 1.0,
-                                   f'{au} hardly varies in the source: the check would measure noise')
-                r = checks.correlation(pairs)
-                self.assertGreater(r, 0.4, f'{au}: correlation of source and rendered intensities {r:.2f} '
-                                           f'over {len(pairs)} frames')
+                self.assertEqual(checks.au_following_problems(scenario['recorder'], scenario['rendered'], au), [])
 
     def test_50_head_follows_source_yaw(self, scenario):
         scenario = self._scenario(scenario)
-        pairs = checks.yaw_pairs(scenario['recorder'], scenario['rendered'])
-        r = checks.correlation(pairs)
-        self.assertGreater(r, 0.5, f'yaw correlation {r:.2f} over {len(pairs)} frames')
-        self.assertLess(np.median(np.abs(pairs[:, 0] - pairs[:, 1])), np.deg2rad(12))
+        self.assertEqual(checks.yaw_problems(scenario['recorder'], scenario['rendered']), [])
 
 
 @launch_testing.post_shutdown_test()

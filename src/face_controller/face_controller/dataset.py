@@ -49,6 +49,7 @@ class _Worker:
         drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
                  for i in range(start, stop)}
         results = {}
+        pipeline.model.reset()  # every chunk starts from rest: a resumed chunk equals an uninterrupted one
         # solving similar activations one after another makes each warm start close to its equilibrium
         for i in sorted(drawn, key=lambda k: drawn[k][0].sum()):
             results[i] = pipeline.render_and_extract(drawn[i][0], settle_iterations=cls.settle_iterations)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .posture import PostureMap, euler_to_matrix, matrix_to_euler, quat_to_matrix, skull_matrix
+from .posture import PostureMap, matrix_to_euler, quat_to_matrix, skull_matrix
 
 DATA_DIR = Path(__file__).resolve().parent / 'data'
 

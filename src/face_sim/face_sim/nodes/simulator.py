@@ -68,6 +68,7 @@ class Simulator(Node):
         self.lock = threading.Lock()
         self.source_stamp = None
         self.frames_rendered = 0
+        self.frames_skipped = 0
         self.bad_activations = 0
 
         self.clock_publisher = self.create_publisher(Clock, '/clock', 10)
@@ -137,6 +138,12 @@ class Simulator(Node):
             self.joint_publisher.publish(named_vector(names, position, stamp, velocity))
             if self.sim.time + 1e-9 >= next_frame:
                 next_frame += 1.0 / self.frame_rate
+                lag = (time.monotonic() - start_wall) * self.real_time_factor - self.sim.time
+                if self.real_time_factor > 0 and lag > 1.0 / self.frame_rate:
+                    # behind the wall clock: keep the physics (and the reflex loop) in real time and
+                    # drop this face frame rather than slowing simulated time down
+                    self.frames_skipped += 1
+                    continue
                 with self.lock:
                     self.sim.face_step()
                     source_stamp = self.source_stamp
@@ -181,6 +188,8 @@ def main(args=None):
         pass
     finally:
         node.stop()
+        node.get_logger().info(f'{node.frames_rendered} face frames rendered, {node.frames_skipped} dropped to keep '
+                               f'real time; simulated {node.sim.time:.2f} s')
         executor.shutdown()
         node.reflex.destroy_node()
         node.destroy_node()
