@@ -1,6 +1,8 @@
 """Self-consistency of the face: renders go through the project's AU extractor (face_perception) and
-(1) the face must be detected, (2) the muscles serving each AU must raise it over activation 0, 0.5, 1.
-AUs are measured relative to a neutral render at the same pose.  Prints JSON, writes a Markdown table."""
+(1) the face must be detected over the training distribution (face_controller's ExpressionSampler),
+(2) the muscles serving each AU must raise it monotonically over activation 0..1, (3) each expression
+preset must show its FACS signature.  AUs are measured relative to a neutral render at the same pose.
+Prints JSON, writes Markdown tables."""
 import argparse
 import json
 import os
@@ -8,52 +10,83 @@ import os
 os.environ.setdefault('NUMBA_NUM_THREADS', '1')
 import numpy as np
 
+LEVELS = (0.0, 0.25, 0.5, 0.75, 1.0)
+# FACS signatures of the six basic expressions (issue 4)
+SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU26'],
+              'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
+              'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}
+CLEAR_RISE = 0.1     # an AU "clearly above neutral" (0-5 scale)
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument('--random', type=int, default=100, help='random activation vectors for the detection rate')
+    parser.add_argument('--samples', type=int, default=300, help='ExpressionSampler draws for the detection rate')
+    parser.add_argument('--sample-iterations', type=int, default=60, help='solver iterations per random sample')
     parser.add_argument('--table', default='out/face/au_response.md')
     parser.add_argument('--size', type=int, default=256)
+    parser.add_argument('--skip', nargs='*', default=[], choices=['aus', 'expressions', 'detection'])
     args = parser.parse_args()
     from face_perception.extractor import AUExtractor
-    from face_sim.muscles import ACTUATOR_NAMES, N_MUSCLES, activation_from_dict, load_muscle_config, neutral_activation
+    from face_sim.expressions import BASIC_EXPRESSIONS, expression_activation
+    from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES, activation_from_dict, load_muscle_config, neutral_activation
     from face_sim.renderer import FaceRenderer
     from face_sim.tissue import FaceModel
     model = FaceModel()
     renderer = FaceRenderer(args.size, args.size, model=model)
     extractor = AUExtractor(running_mode='image')
 
-    def aus(a):
+    def aus(a, iterations=None):
         model.reset()
-        model.settle(a)
+        model.settle(a, max_iterations=iterations)
         r = extractor.extract(renderer.render())
         return r.success, r.aus
 
     ok, neutral = aus(neutral_activation())
     if not ok:
         raise SystemExit('neutral render not detected')
+    result = {}
     rows = []
-    for au, muscles in load_muscle_config()['au_muscles'].items():
-        values = []
-        for level in (0.0, 0.5, 1.0):
-            found, result = aus(activation_from_dict({m: level for m in muscles}))
-            values.append(round(float(result[au] - neutral[au]), 3) if found else None)
-        monotonic = None not in values and values[0] <= values[1] <= values[2] and values[2] > values[0]
-        rows.append({'au': au, 'muscles': muscles, 'a0': values[0], 'a05': values[1], 'a1': values[2], 'monotonic': monotonic})
-    rng = np.random.default_rng(1)
-    detected = 0
-    for _ in range(args.random):
-        a = neutral_activation()
-        a[:N_MUSCLES] = rng.uniform(0, 1, N_MUSCLES) * (rng.uniform(size=N_MUSCLES) < 0.25)
-        a[ACTUATOR_NAMES.index('jaw_rotation')] = rng.uniform(0, 1) * (rng.uniform() < 0.5)
-        detected += aus(a)[0]
-    result = {'detection_rate': detected / max(args.random, 1), 'random_vectors': args.random,
-              'monotonic_aus': sum(r['monotonic'] for r in rows), 'aus': rows}
+    if 'aus' not in args.skip:
+        for au, muscles in load_muscle_config()['au_muscles'].items():
+            values = []
+            for level in LEVELS:
+                found, r = aus(activation_from_dict({m: level for m in muscles}))
+                values.append(round(float(r[au] - neutral[au]), 3) if found else None)
+            monotonic = None not in values and all(b >= a for a, b in zip(values, values[1:])) and values[-1] > values[0]
+            rows.append({'au': au, 'muscles': muscles, 'values': values, 'monotonic': monotonic})
+        result['monotonic_aus'] = sum(r['monotonic'] for r in rows)
+        result['aus'] = rows
+    expressions = []
+    if 'expressions' not in args.skip:
+        for name in BASIC_EXPRESSIONS:
+            found, r = aus(expression_activation(name, 1.0))
+            rise = {au: (round(float(r[au] - neutral[au]), 3) if found else None) for au in SIGNATURES[name]}
+            shown = found and all(v > CLEAR_RISE for v in rise.values())
+            expressions.append({'expression': name, 'detected': found, 'signature': rise, 'shown': bool(shown)})
+        result['expressions'] = expressions
+    if 'detection' not in args.skip:
+        from face_controller.expressions import EXPRESSIONS, ExpressionSampler
+        sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
+        rng = np.random.default_rng(1)
+        detected = 0
+        for k in range(args.samples):
+            a, _, _ = sampler.sample(rng, EXPRESSIONS[k % len(EXPRESSIONS)])
+            detected += aus(a, args.sample_iterations)[0]
+        result['detection_rate'] = detected / max(args.samples, 1)
+        result['samples'] = args.samples
     os.makedirs(os.path.dirname(os.path.abspath(args.table)), exist_ok=True)
     with open(args.table, 'w') as f:
-        f.write('| AU | muscle(s) | a=0 | a=0.5 | a=1 | monotonic |\n|---|---|---|---|---|---|\n')
-        for r in rows:
-            f.write(f"| {r['au']} | {', '.join(r['muscles'])} | {r['a0']} | {r['a05']} | {r['a1']} | {r['monotonic']} |\n")
+        if rows:
+            f.write('| AU | muscle(s) | ' + ' | '.join(f'a={v}' for v in LEVELS) + ' | monotonic |\n')
+            f.write('|---|---|' + '---|' * len(LEVELS) + '---|\n')
+            for r in rows:
+                f.write(f"| {r['au']} | {', '.join(r['muscles'])} | " + ' | '.join(str(v) for v in r['values'])
+                        + f" | {r['monotonic']} |\n")
+        if expressions:
+            f.write('\n| expression | signature AU rise over neutral | shown |\n|---|---|---|\n')
+            for e in expressions:
+                f.write(f"| {e['expression']} | " + ', '.join(f'{k} {v}' for k, v in e['signature'].items())
+                        + f" | {e['shown']} |\n")
     print(json.dumps(result))
 
 

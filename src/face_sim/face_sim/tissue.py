@@ -298,7 +298,7 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
 
 
 @numba.njit(cache=True)
-def _prism_fix(x, prisms, checked, reference_normal, rest_volume, min_ratio, sweeps, n_surface):
+def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min_ratio, sweeps, max_step, n_surface):
     """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
     rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
     reference normal (rigid translations, so neither triangle changes shape)."""
@@ -326,9 +326,9 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, min_ratio, swe
                 continue
             n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
             rate = 0.5 * (sx * n0 + sy * n1 + sz * n2)
-            if rate <= 1e-12:
+            if rate < 0.25 * rest_rate[t]:    # too tilted for a translation along the normal to help
                 continue
-            d = (target - volume) / rate * 1.05
+            d = min((target - volume) / rate * 1.05, max_step)    # bounded: a nearly flat prism cannot explode
             for v in (a, b, c):
                 x[v, 0] += d * n0; x[v, 1] += d * n1; x[v, 2] += d * n2
                 x[fo + v, 0] -= d * n0; x[fo + v, 1] -= d * n1; x[fo + v, 2] -= d * n2
@@ -406,6 +406,11 @@ class FaceModel:
         self.rest_triangle_area = 0.5 * np.linalg.norm(np.cross(rest_skin[self.triangles[:, 1]] - rest_skin[self.triangles[:, 0]],
                                                                 rest_skin[self.triangles[:, 2]] - rest_skin[self.triangles[:, 0]]), axis=1)
         self.rest_thickness = np.linalg.norm(self.rest[:n] - self.rest[2 * n:], axis=1)
+        t = self.triangles
+        r = self.rest
+        ne = np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
+        nf = np.cross(r[2 * n + t[:, 1]] - r[2 * n + t[:, 0]], r[2 * n + t[:, 2]] - r[2 * n + t[:, 0]])
+        self.rest_prism_rate = 0.5 * np.einsum('td,td->t', ne + nf, self.rest_triangle_normals)
         # each layer's triangles with their own rest shapes (same tangent frames as the epidermis)
         self.layer_triangles, self.layer_rest_2d, self.layer_rest_area = [], [], []
         tri = self.triangles
@@ -662,7 +667,7 @@ class FaceModel:
                              thickness if layer == 2 else -1e9, max_shear, n)
             for _ in range(4):          # prisms and skin triangles until neither needs a fix
                 fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
-                                   ratio, sweeps, n)
+                                   self.rest_prism_rate, ratio, 10, 0.05, n)
                 fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
                                       self.layer_rest_area[0], ratio, sweeps, self.skull_normal_now,
                                       self.rest_thickness, -1e9, max_shear, n)
