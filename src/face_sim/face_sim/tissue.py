@@ -631,7 +631,7 @@ class FaceModel:
         ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
         self.reference_normals = ref / np.linalg.norm(ref, axis=1, keepdims=True)
 
-    def _iterate(self, activation, iterations):
+    def _iterate(self, activation, iterations, project_every=True):
         """Local/global iterations with Chebyshev semi-iterative acceleration (Wang 2015); the schedule
         restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration."""
         n = self.n_surface
@@ -659,30 +659,37 @@ class FaceModel:
             self._apply_blink(x_new, activation)
             _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
-            # last: no constraint may leave an element inverted (the projection moves nodes in-plane)
-            ratio, sweeps, thickness, max_shear = self.anti_inversion
-            for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
-                _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
-                             self.layer_rest_area[layer], ratio, sweeps, self.skull_normal_now, self.rest_thickness,
-                             thickness if layer == 2 else -1e9, max_shear, n)
-            for _ in range(4):          # prisms and skin triangles until neither needs a fix
-                fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
-                                   self.rest_prism_rate, ratio, 10, 0.05, n)
-                fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
-                                      self.layer_rest_area[0], ratio, sweeps, self.skull_normal_now,
-                                      self.rest_thickness, -1e9, max_shear, n)
-                if fixed == 0:
-                    break
+            # last: no constraint may leave an element inverted (the projection moves nodes in-plane); in
+            # per-frame steps only the frame's final iterate needs it (the next frame starts from it)
+            if project_every or k == iterations - 1:
+                self._project_inversions(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
         return change
 
+    def _project_inversions(self, x_new):
+        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix)."""
+        n = self.n_surface
+        ratio, sweeps, thickness, max_shear = self.anti_inversion
+        for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
+            _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
+                         self.layer_rest_area[layer], ratio, sweeps, self.skull_normal_now, self.rest_thickness,
+                         thickness if layer == 2 else -1e9, max_shear, n)
+        for _ in range(4):          # prisms and skin triangles until neither needs a fix
+            fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
+                               self.rest_prism_rate, ratio, 10, 0.05, n)
+            fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
+                                  self.layer_rest_area[0], ratio, sweeps, self.skull_normal_now,
+                                  self.rest_thickness, -1e9, max_shear, n)
+            if fixed == 0:
+                break
+
     def step(self, activation, iterations=None):
         """One video frame: a few local/global iterations from the previous state.  Returns epidermis N x 3."""
         activation = self._check(activation)
         self._set_skull(activation)
-        self._iterate(activation, iterations or self.iterations_per_frame)
+        self._iterate(activation, iterations or self.iterations_per_frame, project_every=False)
         self.last_activation = activation
         return self.skin
 
