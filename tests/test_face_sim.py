@@ -72,7 +72,7 @@ def test_no_inverted_elements(model):
         assert model.inverted_elements() == 0
 
 
-@pytest.mark.xfail(reason='all 55 actuators at 1 (jaw open, slid and twisted) still leaves ~19 folded elements '
+@pytest.mark.xfail(reason='all 55 actuators at 1 (jaw open, slid and twisted) still leaves ~21 folded elements '
                           'at the mouth (docs/face.md)', strict=False)
 def test_no_inverted_elements_all_one(model):
     model.reset()
@@ -120,8 +120,8 @@ SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU2
               'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
               'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}
 SHORT_OF_SIGNATURE = {'sadness': 'AU04 (browDown) does not rise while frontalis raises the inner brow',
-                      'fear': 'AU04 (browDown) does not rise while frontalis raises the brows',
-                      'disgust': 'AU09: the extractor does not see the ala rise (nose_shortening flat)'}
+                      'fear': 'AU04 flat and AU02 falls when brow raisers, lowerers and risorius act together',
+                      'disgust': 'AU09: the extractor does not see the ala rise (nose_shortening flat); AU15 ~0.09'}
 
 
 @pytest.fixture(scope='module')
