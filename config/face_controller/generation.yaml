@@ -1,6 +1,7 @@
 # Training-data generation (`neuroface generate`).
 render_size: 256          # px, square renders fed to the extractor
-# Tissue iterations per sample. Samples of a chunk are solved in order of total activation, each
-# warm-started from the previous one; 60 iterations left < 1 mm from full equilibrium (measured on
-# joy samples: 40 -> 0.93 mm, 80 -> 0.63 mm max node error) at a third of the time.
-settle_iterations: 60
+# Tissue iterations per sample (FaceModel.settle checks convergence every 20, so 30 runs 40).
+# Samples of a chunk are solved in order of total activation, each warm-started from the previous
+# one. Measured on 24 mixed samples against 200 iterations: 30 -> mean |dAU| 0.038 (max 0.56) at
+# 0.28 s/sample, 60 -> 0.026 (max 0.41) at 0.42 s/sample, 200 -> 1.25 s/sample.
+settle_iterations: 30
