@@ -25,6 +25,8 @@ def run(args):
     from face_perception.extract_command import extract_rows
     from face_perception.frame_sources import open_source
 
+    from neuroface.paths import load_config
+    settle_iterations = int(load_config('face_controller/generation.yaml')['settle_iterations'])
     network = ExpressionNetwork.load(args.weights or default_weights_path())
     pipeline = FacePipeline(256, 256)
     out = Path(args.output)
@@ -40,9 +42,9 @@ def run(args):
             report[spec] = {'error': 'no face found in any frame'}
             continue
         source_aus = np.array([results[i].au_vector() for i in keep])
-        entry, activations = evaluate_set(source_aus, network, pipeline)
+        entry, activations = evaluate_set(source_aus, network, pipeline, settle_iterations=settle_iterations)
         entry['source_frames'], entry['frames_with_face'] = len(results), sum(r.success for r in results)
-        renders = [pipeline.render(a) for a in activations['normalized_with_jaw']]
+        renders = [pipeline.render(a, settle_iterations=settle_iterations) for a in activations['normalized_with_jaw']]
         grid = side_by_side([frames[i] for i in keep], renders)
         grid_path = out / f'{Path(spec).name}_grid.png'
         cv2.imwrite(str(grid_path), grid[:, :, ::-1])

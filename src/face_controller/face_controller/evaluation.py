@@ -40,12 +40,16 @@ def mse_table(source_aus, transferred_aus):
     return {'mean_mse': round(float(per_au.mean()), 4), 'per_au_mse': table}
 
 
-def evaluate_set(source_aus, network, pipeline, variants=VARIANTS):
-    """Render the transfer of every source AU vector under each variant and score it."""
+def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterations=None):
+    """Render the transfer of every source AU vector under each variant and score it.
+
+    `settle_iterations` should match the training data's (config/face_controller/generation.yaml),
+    so that the network is judged on renders like those it learnt from."""
     report, renders = {}, {}
     for name, (normalize, use_jaw) in variants.items():
         activations = transfer_activations(source_aus, network, normalize, use_jaw)
-        results = [pipeline.render_and_extract(a) for a in activations]
+        pipeline.model.reset()
+        results = [pipeline.render_and_extract(a, settle_iterations=settle_iterations) for a in activations]
         detected = np.array([r.success for r in results])
         transferred = np.array([r.au_vector() for r in results])
         scored = detected
@@ -54,6 +58,14 @@ def evaluate_set(source_aus, network, pipeline, variants=VARIANTS):
         entry['transfer_detected'] = int(detected.sum())
         report[name] = entry
         renders[name] = activations
+    # what no transfer at all scores: the neutral face against every source frame
+    pipeline.model.reset()
+    names = network.actuator_names
+    neutral = np.zeros(len(names))
+    neutral[[names.index('jaw_slide'), names.index('jaw_twist')]] = 0.5
+    still = pipeline.render_and_extract(neutral)
+    if still.success:
+        report['neutral_face_baseline'] = mse_table(source_aus, np.tile(still.au_vector(), (len(source_aus), 1)))
     return report, renders
 
 

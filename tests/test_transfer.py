@@ -1,0 +1,75 @@
+"""The main job end to end: `neuroface transfer` on a real video and on stills, and `neuroface render`."""
+import json
+import subprocess
+import sys
+
+import cv2
+import numpy as np
+import pytest
+
+from face_perception.openface_csv import read_openface_csv
+from neck_controller.head_target import neck_target_from_camera_rotation
+from face_perception.head_pose import rotation_from_euler_xyz
+
+
+def neuroface(*args):
+    return subprocess.run([sys.executable, '-m', 'neuroface.cli', *map(str, args)], capture_output=True, text=True)
+
+
+@pytest.mark.slow
+def test_transfer_video_writes_every_output(tmp_path, asset):
+    out = tmp_path / 'out'
+    result = neuroface('transfer', asset('single_face.mp4'), '-o', out, '--max-frames', 24)
+    assert result.returncode == 0, result.stderr[-2000:]
+    summary = json.loads((out / 'summary.json').read_text())
+    assert summary['frames'] == 24 and summary['source_faces'] == 24
+    assert summary['transfer_faces'] >= 23, 'the transferred face must be detectable'
+    assert 0.0 <= summary['au_mse']['mean_mse'] < 0.1
+    video = cv2.VideoCapture(str(out / 'side_by_side.mp4'))
+    assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) == 24
+    ok, frame = video.read()
+    assert ok and frame.shape[1] > frame.shape[0]        # source | transfer side by side
+    for name in ('source_aus.csv', 'transferred_aus.csv'):
+        assert len(read_openface_csv(out / name)) == 24
+    header = (out / 'activations.csv').read_text().splitlines()[0].split(',')
+    assert 'zygomaticus_major_L' in header and 'jaw_rotation' in header and 'head_yaw' in header
+    assert (out / 'au_curves.png').stat().st_size > 1000
+
+
+def test_transfer_stills_writes_a_grid(tmp_path, asset):
+    import shutil
+    folder = tmp_path / 'stills'
+    folder.mkdir()
+    for name in ('happy.jpg', 'surprise.jpg'):
+        shutil.copy(asset(name), folder / name)
+    result = neuroface('transfer', folder, '-o', tmp_path / 'out')
+    assert result.returncode == 0, result.stderr[-2000:]
+    grid = cv2.imread(str(tmp_path / 'out' / 'side_by_side.png'))
+    assert grid is not None and grid.shape[0] >= 2 * 300
+    rows = read_openface_csv(tmp_path / 'out' / 'transferred_aus.csv')
+    assert [r['success'] for r in rows] == [True, True]
+
+
+def test_transfer_rejects_a_missing_input(tmp_path):
+    result = neuroface('transfer', tmp_path / 'nothing.mp4', '-o', tmp_path / 'out')
+    assert result.returncode == 2 and 'nothing.mp4' in result.stderr
+
+
+def test_render_cli_writes_png(tmp_path):
+    png = tmp_path / 'joy.png'
+    result = neuroface('render', '--expression', 'joy', '--intensity', 0.8, '--output', png)
+    assert result.returncode == 0, result.stderr[-2000:]
+    image = cv2.imread(str(png))
+    assert image is not None and image.std() > 10
+    bad = neuroface('render', '--expression', 'joy', '--intensity', 3, '--output', png)
+    assert bad.returncode != 0 and 'intensity' in bad.stderr
+
+
+@pytest.mark.parametrize('pose, expected_deg', [
+    ((0.0, 0.3, 0.0), (-17.19, 0.0, 0.0)),    # OpenFace +Ry: subject turned to their right = neck yaw -
+    ((0.2, 0.0, 0.0), (0.0, 11.46, 0.0)),     # +Rx: looking down = neck pitch + (nose down)
+    ((0.0, 1.5, 0.0), (-60.0, 0.0, 0.0)),     # beyond the neck's reach: clamped
+])
+def test_source_pose_becomes_neck_target(pose, expected_deg):
+    target = np.rad2deg(neck_target_from_camera_rotation(rotation_from_euler_xyz(*pose)))
+    np.testing.assert_allclose(target, expected_deg, atol=0.05)
