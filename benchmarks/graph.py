@@ -124,8 +124,7 @@ class Probe:
 def run_graph(video, processes, seconds, warmup, log_path):
     import numpy as np
     command = [str(Path(sys.executable).parent / 'neuroface'), 'graph', '--source', str(video), '--loop']
-    if processes:
-        command.append('--processes')
+    command.append('--processes' if processes else '--one-process')
     log = open(log_path, 'w')
     graph = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     probe = Probe()

@@ -122,6 +122,7 @@ class Simulator(Node):
         start_wall = time.monotonic()
         next_frame = 0.0
         next_mesh = 0.0
+        skipped_in_a_row = 0
         while self.running and rclpy.ok():
             sim_time = self.sim.time
             if self.max_sim_time and sim_time >= self.max_sim_time:
@@ -139,11 +140,14 @@ class Simulator(Node):
             if self.sim.time + 1e-9 >= next_frame:
                 next_frame += 1.0 / self.frame_rate
                 lag = (time.monotonic() - start_wall) * self.real_time_factor - self.sim.time
-                if self.real_time_factor > 0 and lag > 1.0 / self.frame_rate:
+                if self.real_time_factor > 0 and lag > 1.0 / self.frame_rate and skipped_in_a_row < 2:
                     # behind the wall clock: keep the physics (and the reflex loop) in real time and
-                    # drop this face frame rather than slowing simulated time down
+                    # drop this face frame rather than slowing simulated time down; at most two in a
+                    # row, so that a machine too slow for real time still shows the face
                     self.frames_skipped += 1
+                    skipped_in_a_row += 1
                     continue
+                skipped_in_a_row = 0
                 with self.lock:
                     self.sim.face_step()
                     source_stamp = self.source_stamp

@@ -1,7 +1,8 @@
 """Run the whole node graph without a ROS distribution: source (video, camera or bag) ->
 au_extractor -> expression_controller; face/head_pose -> voluntary_controller; simulator with the
-reflex controller composed in. All nodes in one process (multi-threaded executor), or with
---processes each node as its own process, on the same topics as the launch files."""
+reflex controller composed in. Each node runs as its own process (the default, and the one that
+keeps real time on two cores), or with --one-process all are composed in one process under a
+multi-threaded executor (one GIL: measured 0.1-0.4x real time); same topics as the launch files."""
 import os
 import signal
 import subprocess
@@ -20,7 +21,10 @@ NODES = [  # (package, executable, node name, params file in config/ros)
 
 def add_arguments(parser):
     parser.add_argument('--source', required=True, help='video file, camera:N, or bag:DIR')
-    parser.add_argument('--processes', action='store_true', help='one process per node instead of one for all')
+    mode = parser.add_mutually_exclusive_group()
+    mode.add_argument('--processes', action='store_true', help='one process per node (the default)')
+    mode.add_argument('--one-process', action='store_true',
+                      help='compose every node in this process (multi-threaded executor); slower than real time')
     parser.add_argument('--duration', type=float, default=0.0, help='stop after this many seconds (0: until Ctrl-C)')
     parser.add_argument('--loop', action='store_true', help='loop the video/bag')
     parser.add_argument('--use-sim-time', action='store_true', help='all nodes but the simulator follow /clock')
@@ -130,8 +134,8 @@ def run(args):
     source = source_node(args.source, args.loop)
     params_file = parameters_file(source, args.use_sim_time)
     try:
-        if args.processes:
-            return run_processes(source, params_file, args.duration)
-        return run_composed(source, params_file, args.duration)
+        if args.one_process:
+            return run_composed(source, params_file, args.duration)
+        return run_processes(source, params_file, args.duration)
     finally:
         os.unlink(params_file)
