@@ -77,6 +77,7 @@ def run_composed(source, params_file, duration):
         'simulator': ('face_sim.nodes.simulator', 'Simulator'),
     }
     nodes = []
+    executor = None
     try:
         for name in [n[2] for n in NODES] + [source[2]]:  # the source last: everything listens when frames flow
             module, cls = classes[name]
@@ -96,7 +97,11 @@ def run_composed(source, params_file, duration):
         for node in nodes:
             if hasattr(node, 'stop'):
                 node.stop()
+        if executor is not None:
+            executor.shutdown(timeout_sec=5.0)  # wait for running callbacks before the nodes go
         for node in nodes:
+            if hasattr(node, 'extractor'):
+                node.extractor.close()
             node.destroy_node()
         rclpy.try_shutdown()
 
