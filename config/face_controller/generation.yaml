@@ -1,7 +1,9 @@
 # Training-data generation (`neuroface generate`).
 render_size: 256          # px, square renders fed to the extractor
-# Tissue iterations per sample (FaceModel.settle checks convergence every 20, so 30 runs 40).
+# Tissue iterations per sample (FaceModel.settle checks convergence every 20 iterations).
 # Samples of a chunk are solved in order of total activation, each warm-started from the previous
-# one. Measured on 24 mixed samples against 200 iterations: 30 -> mean |dAU| 0.038 (max 0.56) at
-# 0.28 s/sample, 60 -> 0.026 (max 0.41) at 0.42 s/sample, 200 -> 1.25 s/sample.
-settle_iterations: 30
+# one. Measured against 200 iterations, one process: on 24 mixed samples 30 -> mean |dAU| 0.038
+# (max 0.56) at 0.28 s/sample, 60 -> 0.026 (max 0.41) at 0.42 s/sample; on 20 joy samples
+# 20 -> 0.030 (max 0.29) at 0.165 s/sample, 30 -> 0.022 (max 0.22) at 0.26 s/sample.
+# 20 keeps 6000 samples inside 10 minutes on two cores.
+settle_iterations: 20
