@@ -4,6 +4,7 @@ import numpy as np
 
 from face_controller.network import ExpressionNetwork, default_weights_path
 from face_perception.normalization import OnlineAUNormalizer
+from face_sim.muscles import neutral_activation
 
 
 class ExpressionController:
@@ -20,10 +21,7 @@ class ExpressionController:
                 raise ValueError(f'{name} must be a finite number >= 0 s, got {value}')
         self.network = network or ExpressionNetwork.load(default_weights_path())
         self.names = self.network.actuator_names
-        self.neutral = np.zeros(len(self.names))
-        for jaw in ('jaw_slide', 'jaw_twist'):
-            if jaw in self.names:
-                self.neutral[self.names.index(jaw)] = 0.5
+        self.neutral = neutral_activation()
         self.normalizer = OnlineAUNormalizer(len(self.network.au_names), warmup_frames) if normalize else None
         self.hold_time, self.relax_time = hold_time, relax_time
         self.last_good = self.neutral.copy()

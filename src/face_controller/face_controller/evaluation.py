@@ -6,6 +6,7 @@ import numpy as np
 
 from face_perception.action_units import AU_NAMES
 from face_perception.normalization import normalize_set
+from face_sim.muscles import JAW_NEUTRAL, neutral_activation
 
 VARIANTS = {  # name -> (normalize AUs over the input set, drive the jaw)
     'normalized_with_jaw': (True, True),
@@ -25,10 +26,8 @@ def network_inputs(source_aus, network, normalize):
 def transfer_activations(source_aus, network, normalize, use_jaw):
     activations = network.activations(network_inputs(source_aus, network, normalize))
     if not use_jaw:
-        names = network.actuator_names
-        activations[:, names.index('jaw_rotation')] = 0.0
-        activations[:, names.index('jaw_slide')] = 0.5
-        activations[:, names.index('jaw_twist')] = 0.5
+        for name, value in JAW_NEUTRAL.items():
+            activations[:, network.actuator_names.index(name)] = value
     return activations
 
 
@@ -60,10 +59,7 @@ def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterat
         renders[name] = activations
     # what no transfer at all scores: the neutral face against every source frame
     pipeline.model.reset()
-    names = network.actuator_names
-    neutral = np.zeros(len(names))
-    neutral[[names.index('jaw_slide'), names.index('jaw_twist')]] = 0.5
-    still = pipeline.render_and_extract(neutral)
+    still = pipeline.render_and_extract(neutral_activation())
     if still.success:
         report['neutral_face_baseline'] = mse_table(source_aus, np.tile(still.au_vector(), (len(source_aus), 1)))
     return report, renders

@@ -27,19 +27,9 @@ class HeadSimulation:
 
     def advance(self, seconds, reflex_update):
         """Physics for `seconds` of simulation time; `reflex_update(time, period)` -> activations, every step."""
-        sim = self.neck
-        mj, model, data = sim._mj, sim.model, sim.data
-        for _ in range(int(round(seconds / sim.dt))):
-            mj.mj_step1(model, data)
-            sim.muscles.sense(data)
-            activation = reflex_update(data.time, sim.dt)
-            sim.muscles.actuate(data, activation)
-            if data.time < sim._external_until:
-                data.xfrc_applied[sim.skull_id] += sim._external
-            mj.mj_step2(model, data)
-            sim.step_count += 1
-        if not np.all(np.isfinite(data.qpos)):
-            raise FloatingPointError(f'neck state became non-finite at t={data.time:.4f} s')
+        self.neck.step(int(round(seconds / self.neck.dt)), reflex_update=reflex_update)
+        if not np.all(np.isfinite(self.neck.data.qpos)):
+            raise FloatingPointError(f'neck state became non-finite at t={self.neck.time:.4f} s')
 
     def set_face_activation(self, activation):
         activation = np.asarray(activation, dtype=np.float64)

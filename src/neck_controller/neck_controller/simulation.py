@@ -56,9 +56,12 @@ class NeckSimulation:
         self._external_until = self.data.time + duration
 
     # ---- loop ----
-    def step(self, n=1):
+    def step(self, n=1, reflex_update=None):
+        """`n` physics steps. `reflex_update(time, period)` -> activations is called every step; by
+        default this simulation's reflex controller, or e.g. the simulator's composed reflex node."""
         mj, m, d = self._mj, self.model, self.data
         muscles, reflex, vol = self.muscles, self.reflex, self.voluntary
+        update = reflex_update or reflex.update
         dt = self.dt
         for _ in range(n):
             if vol is not None and self.step_count % self._vol_every == 0:
@@ -66,7 +69,7 @@ class NeckSimulation:
                 reflex.set_command(d.time, e_set, edot_set, a_ff, vol.period)
             mj.mj_step1(m, d)
             muscles.sense(d)
-            activation = reflex.update(d.time, dt)
+            activation = update(d.time, dt)
             muscles.actuate(d, activation)
             if d.time < self._external_until:
                 d.xfrc_applied[self.skull_id] += self._external

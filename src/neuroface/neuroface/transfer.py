@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from face_sim.muscles import neutral_activation
+
 from neck_controller.head_target import face_rotation_from_neck, neck_target_from_camera_rotation
 
 
@@ -44,14 +46,14 @@ class Transfer:
         from face_controller.evaluation import network_inputs
         from neck_controller.posture import matrix_to_euler
         good = [i for i, r in enumerate(source_results) if r.success]
-        activations = np.tile(self._neutral(), (len(frames), 1))
+        activations = np.tile(neutral_activation(), (len(frames), 1))
         if good:
             aus = np.array([source_results[i].au_vector() for i in good])
             # the thesis normalizes each AU over all frames of the input; a single still cannot be
             # normalized against itself, so it uses the training set's range instead
             normalize = len(good) >= 2
             activations[good] = self.network.activations(network_inputs(aus, self.network, normalize))
-        last = self._neutral()
+        last = neutral_activation()
         renders, transferred, targets, actual = [], [], [], []
         target = np.zeros(3)
         for i in tqdm(range(len(frames)), desc='transfer', unit='frame', disable=not progress):
@@ -77,13 +79,6 @@ class Transfer:
             transferred.append(self.pipeline.extractor.extract(image))
         return renders, TransferResult(len(frames), source_results, transferred, activations,
                                        np.array(targets), np.array(actual), np.arange(len(frames)) / fps)
-
-    def _neutral(self):
-        names = self.network.actuator_names
-        neutral = np.zeros(len(names))
-        for jaw in ('jaw_slide', 'jaw_twist'):
-            neutral[names.index(jaw)] = 0.5
-        return neutral
 
 
 def side_by_side_frame(source, render, height=360):
