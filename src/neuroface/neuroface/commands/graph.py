@@ -65,9 +65,17 @@ def parameters_file(source, use_sim_time):
 
 def run_composed(source, params_file, duration):
     import importlib
+    import threading
     import rclpy
-    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
-    rclpy.init(args=['--ros-args', '--params-file', params_file])
+    from rclpy.executors import MultiThreadedExecutor
+    from rclpy.signals import SignalHandlerOptions
+    # rclpy's own SIGINT handler shuts the context down from under whatever is running (a node
+    # being built, a publish, the executor); here Ctrl-C only asks the loop to stop, and the
+    # shutdown below runs in order: source, physics, executor, nodes, context.
+    stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: stop.set())
+    rclpy.init(args=['--ros-args', '--params-file', params_file], signal_handler_options=SignalHandlerOptions.NO)
     classes = {
         'video_source': ('face_perception.nodes.video_source', 'VideoSource'),
         'bag_replay': ('face_perception.nodes.bag_replay', 'BagReplay'),
@@ -80,6 +88,8 @@ def run_composed(source, params_file, duration):
     executor = None
     try:
         for name in [n[2] for n in NODES] + [source[2]]:  # the source last: everything listens when frames flow
+            if stop.is_set():
+                return 0
             module, cls = classes[name]
             nodes.append(getattr(importlib.import_module(module), cls)())
         simulator = next(n for n in nodes if n.get_name() == 'simulator')
@@ -89,21 +99,24 @@ def run_composed(source, params_file, duration):
         simulator.start()
         print(f'graph: {len(nodes) + 1} nodes in one process; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None
-        while rclpy.ok() and (end is None or time.monotonic() < end):
+        while not stop.is_set() and (end is None or time.monotonic() < end):
             executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
     finally:
-        for node in nodes:
+        for node in reversed(nodes):  # the source first: no new frames while the rest winds down
             if hasattr(node, 'stop'):
                 node.stop()
+            if executor is not None:
+                executor.remove_node(node)
         if executor is not None:
-            executor.shutdown(timeout_sec=5.0)  # wait for running callbacks before the nodes go
+            executor.shutdown(timeout_sec=5.0)
         for node in nodes:
             if hasattr(node, 'extractor'):
                 node.extractor.close()
+            if hasattr(node, 'reflex'):
+                node.reflex.destroy_node()
             node.destroy_node()
         rclpy.try_shutdown()
+    return 0
 
 
 def run_processes(source, params_file, duration):
