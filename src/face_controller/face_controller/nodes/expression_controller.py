@@ -1,11 +1,10 @@
 """expression_controller: AUs (face/action_units) in, 52 muscle + jaw activations (face/muscle_activations) out."""
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from face_controller.controller import ExpressionController
 from face_controller.network import ExpressionNetwork, default_weights_path
+from neuroface import ros_lifecycle
 from neuroface.ros_messages import named_vector, vector_values
 
 
@@ -39,20 +38,12 @@ class ExpressionControllerNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('expression_controller', ExpressionControllerNode, (FileNotFoundError, ValueError))
     try:
-        node = ExpressionControllerNode()
-    except (FileNotFoundError, ValueError) as error:
-        print(f'expression_controller: {error}', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        ros_lifecycle.spin(node, stop)
     finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+        ros_lifecycle.close(node)
 
 
 if __name__ == '__main__':

@@ -5,9 +5,7 @@
 with all AUs 0 and no pose message. Both outputs carry the frame's own stamp.
 """
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseStamped
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Image, JointState
@@ -15,6 +13,7 @@ from sensor_msgs.msg import Image, JointState
 from face_perception.action_units import AU_NAMES
 from face_perception.extractor import FACE_SELECTIONS, AUExtractor, FaceResult
 from face_perception.normalization import OnlineAUNormalizer
+from neuroface import ros_lifecycle
 from neuroface.ros_messages import BadImage, image_to_rgb, named_vector
 
 VECTOR_NAMES = list(AU_NAMES) + ['success', 'confidence']
@@ -71,21 +70,13 @@ class AUExtractorNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('au_extractor', AUExtractorNode)
     try:
-        node = AUExtractorNode()
-    except ValueError as error:
-        print(f'au_extractor: {error}', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        ros_lifecycle.spin(node, stop)
     finally:
         node.extractor.close()
-        node.destroy_node()
-        rclpy.try_shutdown()
+        ros_lifecycle.close(node)
 
 
 if __name__ == '__main__':

@@ -8,7 +8,6 @@ import time
 import rclpy
 from builtin_interfaces.msg import Time
 from rclpy.exceptions import ParameterUninitializedException
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -16,6 +15,7 @@ from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
 from face_perception.bags import BagError, bag_info, raw_messages
+from neuroface import ros_lifecycle
 
 RELIABILITY = {'reliable': ReliabilityPolicy.RELIABLE, 'best_effort': ReliabilityPolicy.BEST_EFFORT}
 
@@ -185,22 +185,14 @@ class BagReplay(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('bag_replay', BagReplay, (BagError, ValueError))
     try:
-        node = BagReplay()
-    except (BagError, ValueError) as error:
-        print(f'bag_replay: {error}', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        while rclpy.ok() and not (node.finished and node.get_parameter('shutdown_on_end').value):
+        while not stop.is_set() and not (node.finished and node.get_parameter('shutdown_on_end').value):
             wait = node.play_due()
             rclpy.spin_once(node, timeout_sec=0.1 if wait is None else min(wait, 0.1))
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
     finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+        ros_lifecycle.close(node)
 
 
 if __name__ == '__main__':

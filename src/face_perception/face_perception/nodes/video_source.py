@@ -1,11 +1,10 @@
 """video_source: publishes frames of a webcam, video, image folder or image as sensor_msgs/Image."""
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Image
 
 from face_perception.frame_sources import FrameSourceError, open_source
+from neuroface import ros_lifecycle
 from neuroface.ros_messages import rgb_to_image
 
 
@@ -50,21 +49,12 @@ class VideoSource(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('video_source', VideoSource, (FrameSourceError, ValueError))
     try:
-        node = VideoSource()
-    except (FrameSourceError, ValueError) as error:
-        print(f'video_source: {error}', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        while rclpy.ok() and not (node.finished and node.get_parameter('shutdown_on_end').value):
-            rclpy.spin_once(node, timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        ros_lifecycle.spin(node, stop, finished=lambda: node.finished and node.get_parameter('shutdown_on_end').value)
     finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+        ros_lifecycle.close(node)
 
 
 if __name__ == '__main__':

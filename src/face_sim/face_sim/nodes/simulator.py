@@ -13,7 +13,7 @@ import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image, JointState
@@ -21,6 +21,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker
 
 from face_sim.head_simulation import HeadSimulation
+from neuroface import ros_lifecycle
 from neuroface.ros_messages import named_vector, rgb_to_image, vector_values
 
 
@@ -174,30 +175,20 @@ class Simulator(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = Simulator()
-    except ValueError as error:
-        print(f'simulator: {error}', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('simulator', Simulator)
     executor = MultiThreadedExecutor(num_threads=2)
     executor.add_node(node)
     executor.add_node(node.reflex)
     node.start()
     try:
-        while rclpy.ok() and not node.finished:
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        ros_lifecycle.spin(executor, stop, finished=lambda: node.finished)
     finally:
         node.stop()
         node.get_logger().info(f'{node.frames_rendered} face frames rendered, {node.frames_skipped} dropped to keep '
                                f'real time; simulated {node.sim.time:.2f} s')
         executor.shutdown()
-        node.reflex.destroy_node()
-        node.destroy_node()
-        rclpy.try_shutdown()
+        ros_lifecycle.close(node.reflex, node)
 
 
 if __name__ == '__main__':

@@ -2,13 +2,12 @@
 `update(time, period)` every 4 kHz step. Muscle commands in, diagnostics out. The controller
 itself is reflex.py."""
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from neck_controller.reflex import ReflexController
+from neuroface import ros_lifecycle
 
 
 class ReflexControllerNode(Node):
@@ -88,11 +87,12 @@ class ReflexControllerNode(Node):
 
 def main(args=None):
     """Standalone: serves parameters and commands for inspection; in use the simulator composes it."""
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('reflex_controller', ReflexControllerNode)
     try:
-        with rclpy.init(args=args):
-            rclpy.spin(ReflexControllerNode())
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        ros_lifecycle.spin(node, stop)
+    finally:
+        ros_lifecycle.close(node)
 
 
 if __name__ == '__main__':

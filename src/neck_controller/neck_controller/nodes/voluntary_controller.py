@@ -1,14 +1,13 @@
 """voluntary_controller node: head target + neck joint states in, muscle commands out (25 Hz of
 simulation time, triggered by the joint-state stamps). The controller itself is voluntary.py."""
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseStamped, QuaternionStamped
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from neck_controller.head_target import neck_target_from_camera_quaternion
 from neck_controller.voluntary import build_voluntary_controller
+from neuroface import ros_lifecycle
 
 
 def stamp_seconds(stamp):
@@ -66,11 +65,12 @@ class VoluntaryControllerNode(Node):
 
 
 def main(args=None):
+    stop = ros_lifecycle.init(args)
+    node = ros_lifecycle.build('voluntary_controller', VoluntaryControllerNode)
     try:
-        with rclpy.init(args=args):
-            rclpy.spin(VoluntaryControllerNode())
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        ros_lifecycle.spin(node, stop)
+    finally:
+        ros_lifecycle.close(node)
 
 
 if __name__ == '__main__':

@@ -65,17 +65,9 @@ def parameters_file(source, use_sim_time):
 
 def run_composed(source, params_file, duration):
     import importlib
-    import threading
-    import rclpy
     from rclpy.executors import MultiThreadedExecutor
-    from rclpy.signals import SignalHandlerOptions
-    # rclpy's own SIGINT handler shuts the context down from under whatever is running (a node
-    # being built, a publish, the executor); here Ctrl-C only asks the loop to stop, and the
-    # shutdown below runs in order: source, physics, executor, nodes, context.
-    stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: stop.set())
-    rclpy.init(args=['--ros-args', '--params-file', params_file], signal_handler_options=SignalHandlerOptions.NO)
+    from neuroface import ros_lifecycle
+    stop = ros_lifecycle.init(['--ros-args', '--params-file', params_file])
     classes = {
         'video_source': ('face_perception.nodes.video_source', 'VideoSource'),
         'bag_replay': ('face_perception.nodes.bag_replay', 'BagReplay'),
@@ -99,8 +91,7 @@ def run_composed(source, params_file, duration):
         simulator.start()
         print(f'graph: {len(nodes) + 1} nodes in one process; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None
-        while not stop.is_set() and (end is None or time.monotonic() < end):
-            executor.spin_once(timeout_sec=0.1)
+        ros_lifecycle.spin(executor, stop, finished=lambda: end is not None and time.monotonic() >= end)
     finally:
         for node in reversed(nodes):  # the source first: no new frames while the rest winds down
             if hasattr(node, 'stop'):
@@ -112,10 +103,7 @@ def run_composed(source, params_file, duration):
         for node in nodes:
             if hasattr(node, 'extractor'):
                 node.extractor.close()
-            if hasattr(node, 'reflex'):
-                node.reflex.destroy_node()
-            node.destroy_node()
-        rclpy.try_shutdown()
+        ros_lifecycle.close(*[simulator.reflex for simulator in nodes if hasattr(simulator, 'reflex')], *nodes)
     return 0
 
 
