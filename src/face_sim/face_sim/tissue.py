@@ -20,7 +20,7 @@ def load_tissue_config():
     return load_config('face/tissue.yaml')
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _spring_rhs(x_all, spring_i, spring_j, stiffness, rest, n_free, rhs):
     """Local step: project every spring onto its rest length, accumulate k * d into the right-hand side
     (and k * x_j for springs to fixed skull nodes)."""
@@ -46,7 +46,7 @@ def _spring_rhs(x_all, spring_i, spring_j, stiffness, rest, n_free, rhs):
             rhs[i, 2] += k * x_all[j, 2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, rhs):
     """Epidermis membrane term (projective dynamics triangle strain, Bouaziz et al. 2014): each
     triangle's edges are projected onto the closest rotation of their rest shape in the plane normal to a
@@ -105,7 +105,7 @@ def _membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, 
             rhs[i, 2] -= w * dz
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weights, layer_share, n_surface, rhs):
     """Muscle forces: mimetic muscles insert into the dermis, so each zone node's force is shared over
     its three layers (`layer_share`, epidermis..fascia); this keeps the thin lip tissue from shearing
@@ -140,7 +140,7 @@ def _muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, wei
             rhs[i, 2] += g * pz
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
     """Volume preservation: each prism (a surface triangle from epidermis down to fascia) whose volume
     changed is pushed back along its normal, epidermis nodes one way and fascia nodes the other."""
@@ -173,7 +173,7 @@ def _volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs)
             rhs[fo + v, 2] -= g * nz
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radius, eye_node, lid_side, eye_line,
                n_surface):
     """Skull non-penetration for every layer and eyeball non-penetration for the lids: a node below its
@@ -207,7 +207,7 @@ def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radiu
                     x[v, 2] = eye_centre[e, 2] + dz * s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, sweeps, node_normal, rest_thickness,
                  min_thickness, max_shear, n_surface):
     """Anti-inversion projection (position-based strain limiting): (1) an epidermis triangle whose signed
@@ -297,7 +297,7 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
     return fixes
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min_ratio, sweeps, max_step, n_surface):
     """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
     rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
