@@ -1,25 +1,32 @@
 """The whole simulated head: neck multibody with Hill muscles (4 kHz, reflex controller in the loop),
 face tissue driven by muscle activations, and the renderer posed by the neck. ROS-free; the
-simulator node owns one and calls `advance` from its loop."""
+simulator node steps the neck in its physics thread and the face in its face thread."""
 import numpy as np
 
 from neck_controller.head_target import face_rotation_from_neck
 
 
 class HeadSimulation:
-    """advance(seconds, reflex_update) steps physics; face_step() moves the skin; render() draws it."""
+    """advance(seconds, reflex_update) steps physics; face_step() moves the skin; render() draws it.
 
-    def __init__(self, render_width=256, render_height=256, face_iterations=None):
+    The renderer's GL context belongs to the thread that builds it: call `build_renderer` from the
+    thread that will call `render`."""
+
+    def __init__(self, face_iterations=None):
         from neck_controller.simulation import NeckSimulation
         from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
-        from face_sim.renderer import FaceRenderer
         from face_sim.tissue import FaceModel
         self.neck = NeckSimulation(voluntary=False)
         self.face = FaceModel()
-        self.renderer = FaceRenderer(render_width, render_height, model=self.face)
+        self.renderer = None
         self.actuator_names = list(ACTUATOR_NAMES)
         self.face_activation = neutral_activation()
         self.face_iterations = face_iterations
+
+    def build_renderer(self, width=256, height=256):
+        from face_sim.renderer import FaceRenderer
+        self.renderer = FaceRenderer(width, height, model=self.face)
+        return self.renderer
 
     @property
     def time(self):
@@ -37,19 +44,21 @@ class HeadSimulation:
             raise ValueError(f'face activation must be {len(self.actuator_names)} finite values')
         self.face_activation = np.clip(activation, 0.0, 1.0)
 
-    def face_step(self):
-        return self.face.step(self.face_activation, iterations=self.face_iterations)
+    def face_step(self, activation=None):
+        return self.face.step(self.face_activation if activation is None else activation,
+                              iterations=self.face_iterations)
 
     def head_rotation(self):
         return face_rotation_from_neck(self.neck.head_matrix())
 
-    def render(self):
-        return self.renderer.render(head_rotation=self.head_rotation())
+    def render(self, head_rotation=None):
+        return self.renderer.render(head_rotation=self.head_rotation() if head_rotation is None else head_rotation)
 
     def joint_state(self):
         return self.neck.joint_state()
 
-    def mesh_triangles(self):
+    def mesh_triangles(self, head_rotation=None):
         """(vertices in the head frame rotated by the neck, m; triangles) for a visualization marker."""
-        vertices = (self.face.skin @ self.head_rotation().T) / 100.0  # cm -> m
+        rotation = self.head_rotation() if head_rotation is None else head_rotation
+        vertices = (self.face.skin @ rotation.T) / 100.0  # cm -> m
         return vertices, self.renderer.triangles

@@ -1,10 +1,12 @@
 """simulator: face tissue + neck multibody + renderer in one process, the reflex controller composed in.
 
-Each loop tick advances physics by `chunk_s` of simulation time at 4 kHz, the composed
-reflex_controller node being updated every step. It publishes `/clock`, `/neck/joint_states`
-(every chunk), and at `frame_rate_hz` of simulation time moves the skin to the latest
-`face/muscle_activations` and publishes the rendered face (`face/image`, stamped with the source
-frame the activations came from) and, at `mesh_rate_hz`, the skin as a TRIANGLE_LIST marker.
+Two threads. The physics thread advances the neck by `chunk_s` of simulation time per tick at 4 kHz,
+the composed reflex_controller node being updated every step, paced to the wall clock, and publishes
+`/clock` and `/neck/joint_states` every tick. The face thread, at `frame_rate_hz` of simulation time,
+moves the skin to the latest `face/muscle_activations`, renders it posed by the neck and publishes
+`face/image` (stamped with the source frame the activations came from) and, at `mesh_rate_hz`, the
+skin as a TRIANGLE_LIST marker. The face solve and MuJoCo release the GIL, so the two threads use two
+cores; when the face thread falls behind, it skips frame slots and the physics stays in real time.
 """
 import threading
 import time
@@ -52,25 +54,20 @@ class Simulator(Node):
         self.frame_id = self.get_parameter('frame_id').value
         self.max_sim_time = self.get_parameter('max_sim_time').value
 
-        # The GL context belongs to the thread that creates it, so the physics/render thread builds
-        # the simulation and then waits for `start()`.
-        self._built = threading.Event()
-        self._go = threading.Event()
-        self._build_error = None
-        self.running = True
-        self.finished = False
-        self.thread = threading.Thread(target=self._thread_main, args=(size,), name='physics', daemon=True)
-        self.thread.start()
-        self._built.wait()
-        if self._build_error is not None:
-            raise self._build_error
+        self.sim = HeadSimulation()
         from neck_controller.nodes.reflex_controller import ReflexControllerNode
         self.reflex = ReflexControllerNode(controller=self.sim.neck.reflex)  # composed: same process, same loop
-        self.lock = threading.Lock()
+        self.lock = threading.Lock()            # activation, source stamp and the physics snapshot
+        self.tick = threading.Condition(self.lock)
         self.source_stamp = None
+        self.sim_time = 0.0
+        self.next_frame = 0.0                   # simulation time of the face thread's next frame slot
+        self.head_rotation = self.sim.head_rotation()
         self.frames_rendered = 0
         self.frames_skipped = 0
         self.bad_activations = 0
+        self.running = True
+        self.finished = False
 
         self.clock_publisher = self.create_publisher(Clock, '/clock', 10)
         self.joint_publisher = self.create_publisher(JointState, '/neck/joint_states', 10)
@@ -78,18 +75,35 @@ class Simulator(Node):
         self.marker_publisher = self.create_publisher(Marker, 'face/mesh', 1)
         self.create_subscription(JointState, 'face/muscle_activations', self.activation_callback, 10)
 
-    def _thread_main(self, size):
+        # The GL context belongs to the thread that creates it: the face thread builds the renderer,
+        # then both threads wait for `start()`.
+        self._go = threading.Event()
+        self._renderer_built = threading.Event()
+        self._build_error = None
+        self.physics_thread = threading.Thread(target=self._run, args=(self.physics_loop,), name='physics',
+                                               daemon=True)
+        self.face_thread = threading.Thread(target=self._face_main, args=(size,), name='face', daemon=True)
+        self.face_thread.start()
+        self._renderer_built.wait()
+        if self._build_error is not None:
+            raise self._build_error
+        self.physics_thread.start()
+
+    def _face_main(self, size):
         try:
-            self.sim = HeadSimulation(size, size)
+            self.sim.build_renderer(size, size)
         except Exception as error:  # handed to the constructor, which raises it
             self._build_error = error
-            self._built.set()
+            self._renderer_built.set()
             return
-        self._built.set()
+        self._renderer_built.set()
+        self._run(self.face_loop)
+
+    def _run(self, loop):
         self._go.wait()
         try:
             if self.running:
-                self.loop()
+                loop()
         except Exception:
             if rclpy.ok() and self.running:
                 raise
@@ -101,7 +115,10 @@ class Simulator(Node):
     def stop(self):
         self.running = False
         self._go.set()
-        self.thread.join(timeout=5.0)
+        with self.tick:
+            self.tick.notify_all()
+        self.physics_thread.join(timeout=5.0)
+        self.face_thread.join(timeout=5.0)
 
     def _positive(self, name):
         value = float(self.get_parameter(name).value)
@@ -119,11 +136,8 @@ class Simulator(Node):
             self.bad_activations += 1
             self.get_logger().warn(f'face/muscle_activations rejected: {error}', throttle_duration_sec=2.0)
 
-    def loop(self):
+    def physics_loop(self):
         start_wall = time.monotonic()
-        next_frame = 0.0
-        next_mesh = 0.0
-        skipped_in_a_row = 0
         while self.running and rclpy.ok():
             sim_time = self.sim.time
             if self.max_sim_time and sim_time >= self.max_sim_time:
@@ -133,34 +147,46 @@ class Simulator(Node):
                 ahead = sim_time / self.real_time_factor - (time.monotonic() - start_wall)
                 if ahead > 0:
                     time.sleep(ahead)
+            else:  # as fast as possible, but no frame slot passes unrendered
+                with self.tick:
+                    self.tick.wait_for(lambda: sim_time < self.next_frame + 1e-9 or not self.running)
             self.sim.advance(self.chunk, self.reflex.update)
             stamp = to_time_msg(self.sim.time)
             self.clock_publisher.publish(Clock(clock=stamp))
             names, position, velocity = self.sim.joint_state()
             self.joint_publisher.publish(named_vector(names, position, stamp, velocity))
-            if self.sim.time + 1e-9 >= next_frame:
-                next_frame += 1.0 / self.frame_rate
-                lag = (time.monotonic() - start_wall) * self.real_time_factor - self.sim.time
-                if self.real_time_factor > 0 and lag > 1.0 / self.frame_rate and skipped_in_a_row < 2:
-                    # behind the wall clock: keep the physics (and the reflex loop) in real time and
-                    # drop this face frame rather than slowing simulated time down; at most two in a
-                    # row, so that a machine too slow for real time still shows the face
-                    self.frames_skipped += 1
-                    skipped_in_a_row += 1
-                    continue
-                skipped_in_a_row = 0
-                with self.lock:
-                    self.sim.face_step()
-                    source_stamp = self.source_stamp
-                image = self.sim.render()
-                self.image_publisher.publish(rgb_to_image(image, source_stamp or stamp, self.frame_id))
-                self.frames_rendered += 1
-                if self.mesh_rate > 0 and self.sim.time + 1e-9 >= next_mesh:
-                    next_mesh = self.sim.time + 1.0 / self.mesh_rate
-                    self.marker_publisher.publish(self.mesh_marker(stamp))
+            with self.tick:
+                self.sim_time = self.sim.time
+                self.head_rotation = self.sim.head_rotation()
+                self.tick.notify_all()
 
-    def mesh_marker(self, stamp):
-        vertices, triangles = self.sim.mesh_triangles()
+    def face_loop(self):
+        period = 1.0 / self.frame_rate
+        next_mesh = 0.0
+        while self.running and rclpy.ok() and not self.finished:
+            with self.tick:
+                self.tick.wait_for(lambda: self.sim_time + 1e-9 >= self.next_frame or not self.running, timeout=0.5)
+                sim_time = self.sim_time
+                if sim_time + 1e-9 < self.next_frame:
+                    continue
+                behind = int((sim_time - self.next_frame) // period)  # slots passed while the last frame was made
+                self.frames_skipped += behind
+                self.next_frame += (behind + 1) * period
+                activation = self.sim.face_activation
+                source_stamp = self.source_stamp
+                head_rotation = self.head_rotation
+                self.tick.notify_all()
+            stamp = to_time_msg(sim_time)
+            self.sim.face_step(activation)
+            image = self.sim.render(head_rotation)
+            self.image_publisher.publish(rgb_to_image(image, source_stamp or stamp, self.frame_id))
+            self.frames_rendered += 1
+            if self.mesh_rate > 0 and sim_time + 1e-9 >= next_mesh:
+                next_mesh = sim_time + 1.0 / self.mesh_rate
+                self.marker_publisher.publish(self.mesh_marker(stamp, head_rotation))
+
+    def mesh_marker(self, stamp, head_rotation):
+        vertices, triangles = self.sim.mesh_triangles(head_rotation)
         marker = Marker()
         marker.header.stamp = stamp
         marker.header.frame_id = self.frame_id
@@ -169,8 +195,12 @@ class Simulator(Node):
         marker.pose.orientation.w = 1.0
         marker.scale.x = marker.scale.y = marker.scale.z = 1.0
         marker.color = ColorRGBA(r=0.93, g=0.75, b=0.65, a=1.0)
-        corners = vertices[np.asarray(triangles).reshape(-1)]
-        marker.points = [Point(x=float(x), y=float(y), z=float(z)) for x, y, z in corners]
+        points = []
+        for x, y, z in vertices[np.asarray(triangles).reshape(-1)].tolist():
+            point = Point()  # attribute assignment: ~2.5x faster than keyword construction for 10k points
+            point.x, point.y, point.z = x, y, z
+            points.append(point)
+        marker.points = points
         return marker
 
 
@@ -185,8 +215,8 @@ def main(args=None):
         ros_lifecycle.spin(executor, stop, finished=lambda: node.finished)
     finally:
         node.stop()
-        node.get_logger().info(f'{node.frames_rendered} face frames rendered, {node.frames_skipped} dropped to keep '
-                               f'real time; simulated {node.sim.time:.2f} s')
+        node.get_logger().info(f'{node.frames_rendered} face frames rendered, {node.frames_skipped} frame slots skipped '
+                               f'(face thread behind); simulated {node.sim.time:.2f} s')
         executor.shutdown()
         ros_lifecycle.close(node.reflex, node)
 
