@@ -7,7 +7,7 @@ face/image is rendered at the simulator's frame_rate_hz (25, simulation time) wi
 latest activation it applied, so its rate is capped at 25/s; distinct source stamps among the
 renders say how many input frames reached the face. Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
 video_source stamps with its wall clock). The probe runs in its own process and also costs CPU.
-Usage: python benchmarks/graph.py [--json] [--seconds 20] [--transfer-frames 150]
+Usage: python benchmarks/graph.py [--json] [--seconds 20] [--transfer-frames 150] [--mode processes]
 """
 import argparse
 import json
@@ -67,6 +67,7 @@ class Probe:
         self.measuring = False
         self.counts = {'camera/image_raw': 0, 'face/action_units': 0, 'face/muscle_activations': 0, 'face/image': 0}
         self.latencies = []
+        self.stage_latencies = {}   # topic -> receive time - header stamp (the source frame's), s
         self.render_stamps = set()
         self.sim_stamped_renders = 0  # rendered before any activation arrived: header holds sim time
         self.clock = []
@@ -81,10 +82,13 @@ class Probe:
         self.node.create_subscription(Image, 'face/image', self._on_render, 10)
 
     def _counter(self, topic):
-        def callback(_):
+        def callback(msg):
+            received = time.time()
             with self.lock:
                 if self.measuring:
                     self.counts[topic] += 1
+                    stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                    self.stage_latencies.setdefault(topic, []).append(received - stamp)
         return callback
 
     def _on_render(self, msg):
@@ -121,6 +125,26 @@ class Probe:
         rclpy.shutdown(context=self.context)
 
 
+def process_cpu_seconds(root_pid):
+    """{name: CPU seconds (user + system)} of `root_pid` and its children, by /proc."""
+    ticks = os.sysconf('SC_CLK_TCK')
+    found = {}
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            stat = Path(f'/proc/{entry}/stat').read_text()
+            cmdline = Path(f'/proc/{entry}/cmdline').read_bytes().split(b'\0')
+        except OSError:
+            continue
+        fields = stat[stat.rindex(')') + 2:].split()
+        if int(entry) == root_pid or int(fields[1]) == root_pid:
+            program = [Path(part.decode()).name for part in cmdline[:2]]
+            name = program[1] if program[0].startswith('python') and len(program) > 1 else program[0]
+            found[name] = found.get(name, 0.0) + (int(fields[11]) + int(fields[12])) / ticks
+    return found
+
+
 def run_graph(video, processes, seconds, warmup, log_path):
     import numpy as np
     command = [str(Path(sys.executable).parent / 'neuroface'), 'graph', '--source', str(video), '--loop']
@@ -139,10 +163,12 @@ def run_graph(video, processes, seconds, warmup, log_path):
         with probe.lock:
             probe.measuring = True
         window_start = time.monotonic()
+        cpu_start = process_cpu_seconds(graph.pid)
         probe.spin_for(seconds)
         with probe.lock:
             probe.measuring = False
         window = time.monotonic() - window_start
+        cpu_end = process_cpu_seconds(graph.pid)
         latencies_ms = np.array(probe.latencies) * 1000.0
         result = {
             'mode': 'processes' if processes else 'one process',
@@ -153,6 +179,10 @@ def run_graph(video, processes, seconds, warmup, log_path):
             'latency_ms_median': round(float(np.median(latencies_ms)), 1) if len(latencies_ms) else None,
             'latency_ms_p90': round(float(np.percentile(latencies_ms, 90)), 1) if len(latencies_ms) else None,
             'stage_frames_per_s': {topic: round(count / window, 2) for topic, count in probe.counts.items()},
+            'stage_latency_ms_median': {topic: round(float(np.median(values)) * 1000.0, 1)
+                                        for topic, values in probe.stage_latencies.items()},
+            'cpu_cores_used_per_process': {name: round((cpu_end[name] - cpu_start.get(name, 0.0)) / window, 2)
+                                           for name in cpu_end},
             'distinct_source_frames_rendered_per_s': round(len(probe.render_stamps) / window, 2),
             'renders_without_source_stamp': probe.sim_stamped_renders,
             'simulator_real_time_factor': (round((probe.clock[-1][1] - probe.clock[0][1]) /
@@ -186,8 +216,12 @@ def run_transfer(video, frames, folder):
     wall = time.perf_counter() - start
     if completed.returncode != 0:
         return {'error': f'exited {completed.returncode}: {completed.stderr[-1500:]}'}
+    stages = json.loads(completed.stdout.strip().splitlines()[-1])['seconds']
     return {'command': ' '.join(['neuroface'] + command[1:]).replace(str(folder), '$TMP'), 'frames': frames,
-            'wall_s': round(wall, 1), 'frames_per_s_including_startup': round(frames / wall, 2)}
+            'wall_s': round(wall, 1), 'frames_per_s_including_startup': round(frames / wall, 2),
+            'stage_seconds': stages,
+            'frames_per_s_of_stage': {stage: round(frames / value, 1) for stage, value in stages.items()
+                                      if stage in ('source_aus', 'simulate_render_read_back') and value > 0}}
 
 
 def main():
@@ -197,6 +231,8 @@ def main():
     parser.add_argument('--warmup', type=float, default=3.0, help='seconds after the first render before measuring')
     parser.add_argument('--transfer-frames', type=int, default=150, help='frames for neuroface transfer (default 150)')
     parser.add_argument('--skip', choices=['graph', 'transfer'], action='append', default=[])
+    parser.add_argument('--mode', choices=['both', 'processes', 'one-process'], default='both',
+                        help='which graph mode(s) to measure (default both)')
     args = parser.parse_args()
 
     if os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') != 'LOCALHOST':
@@ -213,7 +249,8 @@ def main():
                   'latency': 'probe receive time (wall) - face/image header stamp (= source frame stamp, wall)'}
         if 'graph' not in args.skip:
             result['graph'] = []
-            for processes in (False, True):
+            modes = {'both': (False, True), 'processes': (True,), 'one-process': (False,)}[args.mode]
+            for processes in modes:
                 log_path = folder / f'graph-{"processes" if processes else "composed"}.log'
                 try:
                     result['graph'].append(run_graph(video, processes, args.seconds, args.warmup, log_path))

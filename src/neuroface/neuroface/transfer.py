@@ -1,6 +1,7 @@
 """Offline expression + head-pose transfer: source frames -> AUs and head pose -> network -> face
 tissue, neck under its voluntary and reflex controllers -> rendered face; AUs read back from the
 render with the same extractor. ROS-free: the `neuroface transfer` command and the demo use it."""
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -54,29 +55,35 @@ class Transfer:
             normalize = len(good) >= 2
             activations[good] = self.network.activations(network_inputs(aus, self.network, normalize))
         last = neutral_activation()
-        renders, transferred, targets, actual = [], [], [], []
+        renders, pending, targets, actual = [], [], [], []
         target = np.zeros(3)
-        for i in tqdm(range(len(frames)), desc='transfer', unit='frame', disable=not progress):
-            if source_results[i].success:
-                last = activations[i]
-                target = neck_target_from_source_pose(source_results[i].pose_euler)
-            activations[i] = last  # a frame without a face holds the last good expression and pose
-            head = np.eye(3)
-            if self.neck is not None:
-                self.neck.set_target(*target, degrees=False)
-                self.neck.run_for(1.0 if still else 1.0 / fps)
-                head = face_rotation_from_neck(self.neck.head_matrix())
-                actual.append(np.rad2deg(matrix_to_euler(self.neck.head_matrix())))
-            else:
-                actual.append(np.zeros(3))
-            targets.append(np.rad2deg(target))
-            if still:
-                self.pipeline.model.settle(activations[i])
-            else:
-                self.pipeline.model.step(activations[i])
-            image = self.pipeline.renderer.render(head_rotation=head)
-            renders.append(image)
-            transferred.append(self.pipeline.extractor.extract(image))
+        # The renders are read back by a second extractor in a worker thread: MediaPipe and the face
+        # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
+        from face_perception.extractor import AUExtractor
+        reader = AUExtractor(running_mode='image') if still else AUExtractor(running_mode='video')
+        with reader, ThreadPoolExecutor(max_workers=1) as worker:  # one worker: frames read in order
+            for i in tqdm(range(len(frames)), desc='transfer', unit='frame', disable=not progress):
+                if source_results[i].success:
+                    last = activations[i]
+                    target = neck_target_from_source_pose(source_results[i].pose_euler)
+                activations[i] = last  # a frame without a face holds the last good expression and pose
+                head = np.eye(3)
+                if self.neck is not None:
+                    self.neck.set_target(*target, degrees=False)
+                    self.neck.run_for(1.0 if still else 1.0 / fps)
+                    head = face_rotation_from_neck(self.neck.head_matrix())
+                    actual.append(np.rad2deg(matrix_to_euler(self.neck.head_matrix())))
+                else:
+                    actual.append(np.zeros(3))
+                targets.append(np.rad2deg(target))
+                if still:
+                    self.pipeline.model.settle(activations[i])
+                else:
+                    self.pipeline.model.step(activations[i])
+                image = self.pipeline.renderer.render(head_rotation=head)
+                renders.append(image)
+                pending.append(worker.submit(reader.extract, image, None if still else i * 1000.0 / fps))
+            transferred = [future.result() for future in pending]
         return renders, TransferResult(len(frames), source_results, transferred, activations,
                                        np.array(targets), np.array(actual), np.arange(len(frames)) / fps)
 

@@ -34,16 +34,29 @@ def load_frames(spec, max_frames=None):
 def run(args):
     import json
     import sys
+    import time
     from face_perception.extractor import AUExtractor
     from neuroface.transfer import Transfer, write_outputs
+    seconds = {}
+    started = time.perf_counter()
     frames, fps, still = load_frames(args.input, args.max_frames)
     if not frames:
         raise ValueError(f'{args.input}: no frames')
+    seconds['read'] = time.perf_counter() - started
+    started = time.perf_counter()
     with AUExtractor(running_mode='image' if still else 'video') as extractor:
         source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames)]
+    seconds['source_aus'] = time.perf_counter() - started
+    started = time.perf_counter()
     from face_controller.network import ExpressionNetwork, default_weights_path
     network = ExpressionNetwork.load(args.weights or default_weights_path())
     transfer = Transfer(network, size=args.size, use_neck=not args.no_neck)
+    seconds['set_up'] = time.perf_counter() - started
+    started = time.perf_counter()
     renders, result = transfer.run(frames, source_results, fps, still=still, progress=sys.stderr.isatty())
+    seconds['simulate_render_read_back'] = time.perf_counter() - started
+    started = time.perf_counter()
     summary = write_outputs(args.output, frames, renders, result, transfer.network.actuator_names, fps, still)
-    print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict)}))
+    seconds['write'] = time.perf_counter() - started
+    summary['seconds'] = {stage: round(value, 2) for stage, value in seconds.items()}
+    print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict) or k == 'seconds'}))
