@@ -55,7 +55,7 @@ def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
 
     The first candidate of each AU is its primary (DESIGN's blendshape for it); when it varies at
     all, its weight is kept >= `primary_floor` AU units per unit of blendshape (or the floor N its
-    candidate entry states as '+N'), so every AU keeps
+    candidate entry states as '+N'; '-N' keeps a negative weight <= -N), so every AU keeps
     a response to its own muscles even where the reference set barely shows it. Features that do
     not vary over the reference set (MediaPipe's cheekSquint and noseSneer stay ~1e-5) get 0.
     """
@@ -82,15 +82,15 @@ def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
         for k, n in enumerate(names):
             sign = str(candidates[au][n])
             positive = sign.startswith('+')
-            # '+N' sets an explicit floor N on the weight (raw feature units)
-            floor = float(sign[1:]) if len(sign) > 1 else (primary_floor if k == 0 else 0.0)
+            # '+N' sets an explicit floor N on the weight (raw feature units), '-N' a ceiling -N
+            floor = float(sign[1:]) if len(sign) > 1 else (primary_floor if k == 0 and positive else 0.0)
             floor = floor if usable[k] else 0.0
             if not usable[k]:
                 lower.append(-1e-12), upper.append(1e-12)
             elif positive:
                 lower.append(floor * scale[k]), upper.append(np.inf)
             else:
-                lower.append(-np.inf), upper.append(0.0)
+                lower.append(-np.inf), upper.append(-floor * scale[k])
         lower.append(-np.inf), upper.append(np.inf)
         solution = lsq_linear(design, target, bounds=(lower, upper)).x
         weights = np.where(usable, solution[:-1] / scale, 0.0)
