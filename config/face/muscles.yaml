@@ -38,7 +38,7 @@ muscles:
   - {name: levator_anguli_oris, type: linear, aus: [AU12, AU13], attachment: {landmark: 203, offset: [0.0, 0.4, 0.0], depth: 0.6},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.2, force: 1.8}
   - {name: buccinator, type: linear, aus: [AU14], attachment: {landmark: 177, offset: [0.8, -1.6, 1.0], depth: 0.8},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.15, force: 6.0}
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.15, force: 1.5}
   - {name: risorius, type: linear, aus: [AU20], attachment: {landmark: 132, offset: [0.8, -1.8, 1.5], depth: 0.4},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.15, force: 10.0}
   - {name: depressor_anguli_oris, type: linear, aus: [AU15], attachment: {landmark: 149, offset: [-0.8, 0.0, 0.0], depth: 0.6},

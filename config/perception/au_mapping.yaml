@@ -12,10 +12,10 @@ aus:
       browOuterUp: 2.027
       brow_outer_raise: 14.0538
   AU04:
-    offset: 0.223
+    offset: 3.6547
     features:
-      browDown: 2.6079
-      brow_gap: -0.0
+      browDown: 2.455
+      brow_gap: -10.0
   AU05:
     offset: -0.0753
     features:
@@ -33,11 +33,12 @@ aus:
       eyeSquint: 2.2808
       eye_aperture: -2.1295
   AU09:
-    offset: 8.4232
+    offset: 7.7586
     features:
       nose_shortening: 20.0
       noseSneer: 0.0
-      mouthUpperUp: 0.0
+      mouthUpperUp: 2.0
+      browDown: 0.39
   AU10:
     offset: 4.6055
     features:
@@ -49,10 +50,11 @@ aus:
       mouthSmile: 2.3419
       corner_lift: 0.0
   AU14:
-    offset: 1.2841
+    offset: -3.0405
     features:
       mouthDimple: 1.5
-      mouthPress: 0.0
+      mouthPress: 1.0
+      mouth_width: 6.5659
   AU15:
     offset: 0.1392
     features:

@@ -15,7 +15,7 @@ import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point
-from rclpy.executors import MultiThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image, JointState
@@ -207,7 +207,7 @@ class Simulator(Node):
 def main(args=None):
     stop = ros_lifecycle.init(args)
     node = ros_lifecycle.build('simulator', Simulator)
-    executor = MultiThreadedExecutor(num_threads=2)
+    executor = SingleThreadedExecutor()  # callbacks only copy messages in; physics and face have own threads
     executor.add_node(node)
     executor.add_node(node.reflex)
     node.start()
