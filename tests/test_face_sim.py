@@ -119,9 +119,7 @@ def test_render_and_detect(model):
 SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU26'],
               'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
               'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}
-SHORT_OF_SIGNATURE = {'sadness': 'AU04 (browDown) does not rise while frontalis raises the inner brow',
-                      'fear': 'AU04 flat and AU02 falls when brow raisers, lowerers and risorius act together',
-                      'disgust': 'AU09: the extractor does not see the ala rise (nose_shortening flat); AU15 ~0.09'}
+SHORT_OF_SIGNATURE = {}   # every preset shows its signature (benchmarks/face_consistency.py)
 
 
 @pytest.fixture(scope='module')

@@ -8,7 +8,7 @@ AU04: {browDown: +, brow_gap: '-10'}
 AU05: {eyeWide: +, eye_aperture: +}
 AU06: {cheekSquint: +, eyeSquint: +, cheek_raise: +}
 AU07: {eyeSquint: +, eye_aperture: '-'}
-AU09: {nose_shortening: '+20', noseSneer: +, mouthUpperUp: '+2', browDown: +}
+AU09: {nose_shortening: '+10', noseSneer: +, mouthUpperUp: '+1', browDown: +}
 AU10: {mouthUpperUp: +, upper_lip_raise: +}
 AU12: {mouthSmile: +, corner_lift: +}
 AU14: {mouthDimple: +, mouthPress: '+1', mouth_width: +}

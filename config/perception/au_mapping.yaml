@@ -33,12 +33,12 @@ aus:
       eyeSquint: 2.2808
       eye_aperture: -2.1295
   AU09:
-    offset: 7.7586
+    offset: 4.1939
     features:
-      nose_shortening: 20.0
+      nose_shortening: 10.0
       noseSneer: 0.0
-      mouthUpperUp: 2.0
-      browDown: 0.39
+      mouthUpperUp: 1.0
+      browDown: 0.3274
   AU10:
     offset: 4.6055
     features:
