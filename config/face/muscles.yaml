@@ -50,7 +50,7 @@ muscles:
   - {name: platysma, type: linear, aus: [AU20, AU25], attachment: {landmark: 136, offset: [-0.5, -4.0, -0.5], depth: 0.3},
      insertion: {landmark: 146, offset: [0.0, -0.4, 0.0]}, width: 1.4, reach: 0.15, force: 8.0}
   - {name: orbicularis_oris_peripheralis, type: sphincter, aus: [AU23, AU18], centre: {landmarks: [13, 14], offset: [0.0, 0.0, 0.0]},
-     semi_axes: [3.2, 2.2], ring: [0.3, 1.0], pull: [-0.4, 1.0, 0.0], force: 2.5, saturation_cm: 0.5}
+     semi_axes: [3.2, 2.2], ring: [0.3, 1.0], pull: [0.0, 1.0, 0.0], force: 2.5, saturation_cm: 0.5}
   - {name: orbicularis_oris_marginalis, type: sphincter, aus: [AU24, AU23], centre: {landmarks: [13, 14], offset: [0.0, 0.0, 0.0]},
      semi_axes: [2.8, 1.3], ring: [0.15, 0.8], pull: [0.2, 1.0, 0.0], force: 2.4}
   - {name: incisivus_labii_superioris, type: linear, aus: [AU18], attachment: {landmark: 37, offset: [0.0, 0.3, -0.5], depth: 0.6},
