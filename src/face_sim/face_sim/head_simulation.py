@@ -44,9 +44,12 @@ class HeadSimulation:
             raise ValueError(f'face activation must be {len(self.actuator_names)} finite values')
         self.face_activation = np.clip(activation, 0.0, 1.0)
 
-    def face_step(self, activation=None):
-        return self.face.step(self.face_activation if activation is None else activation,
-                              iterations=self.face_iterations)
+    def face_step(self, activation=None, frames=1):
+        """Move the skin by `frames` frame slots' worth of solver iterations (a late frame that
+        stands for skipped slots gets their iterations too, so the tissue relaxes at the same rate
+        in simulation time however many frames are rendered)."""
+        iterations = (self.face_iterations or self.face.iterations_per_frame) * frames
+        return self.face.step(self.face_activation if activation is None else activation, iterations=iterations)
 
     def head_rotation(self):
         return face_rotation_from_neck(self.neck.head_matrix())

@@ -6,7 +6,8 @@ the composed reflex_controller node being updated every step, paced to the wall 
 moves the skin to the latest `face/muscle_activations`, renders it posed by the neck and publishes
 `face/image` (stamped with the source frame the activations came from) and, at `mesh_rate_hz`, the
 skin as a TRIANGLE_LIST marker. The face solve and MuJoCo release the GIL, so the two threads use two
-cores; when the face thread falls behind, it skips frame slots and the physics stays in real time.
+cores; when the face thread falls behind, it merges frame slots (one render, their solver iterations)
+and the physics stays in real time.
 """
 import threading
 import time
@@ -25,6 +26,9 @@ from visualization_msgs.msg import Marker
 from face_sim.head_simulation import HeadSimulation
 from neuroface import ros_lifecycle
 from neuroface.ros_messages import named_vector, rgb_to_image, vector_values
+
+
+MAX_MERGED_SLOTS = 3  # a late face frame catches up the solver iterations of at most this many slots
 
 
 def to_time_msg(seconds):
@@ -177,7 +181,7 @@ class Simulator(Node):
                 head_rotation = self.head_rotation
                 self.tick.notify_all()
             stamp = to_time_msg(sim_time)
-            self.sim.face_step(activation)
+            self.sim.face_step(activation, frames=min(1 + behind, MAX_MERGED_SLOTS))
             image = self.sim.render(head_rotation)
             self.image_publisher.publish(rgb_to_image(image, source_stamp or stamp, self.frame_id))
             self.frames_rendered += 1
