@@ -221,7 +221,7 @@ def run_transfer(video, frames, folder):
             'wall_s': round(wall, 1), 'frames_per_s_including_startup': round(frames / wall, 2),
             'stage_seconds': stages,
             'frames_per_s_of_stage': {stage: round(frames / value, 1) for stage, value in stages.items()
-                                      if stage in ('source_aus', 'simulate_render_read_back') and value > 0}}
+                                      if stage != 'set_up' and stage != 'write' and value > 0}}
 
 
 def main():

@@ -36,6 +36,21 @@ def test_transfer_video_writes_every_output(tmp_path, asset):
     assert (out / 'au_curves.png').stat().st_size > 1000
 
 
+
+@pytest.mark.slow
+def test_transfer_of_a_bag_streams_its_frames(tmp_path, asset):
+    """A bag input is read twice (AUs, then the transfer), never held whole: same frame count out."""
+    bag = tmp_path / 'bag'
+    made = neuroface('bag', 'from-video', asset('single_face.mp4'), bag)
+    assert made.returncode == 0, made.stderr[-2000:]
+    out = tmp_path / 'out'
+    result = neuroface('transfer', f'bag:{bag}', '-o', out, '--max-frames', 12)
+    assert result.returncode == 0, result.stderr[-2000:]
+    summary = json.loads((out / 'summary.json').read_text())
+    assert summary['frames'] == 12 and summary['source_faces'] == 12 and summary['transfer_faces'] >= 11
+    assert int(cv2.VideoCapture(str(out / 'side_by_side.mp4')).get(cv2.CAP_PROP_FRAME_COUNT)) == 12
+    assert not (out / 'side_by_side.part.mp4').exists()
+
 def test_transfer_stills_writes_a_grid(tmp_path, asset):
     import shutil
     folder = tmp_path / 'stills'

@@ -42,12 +42,15 @@ class Transfer:
             from neck_controller.simulation import NeckSimulation
             self.neck = NeckSimulation()
 
-    def run(self, frames, source_results, fps, still=False, progress=True):
+    def run(self, frames, source_results, fps, still=False, progress=True, on_pair=None):
+        """Transfer frame i of the iterable `frames` using `source_results[i]`; `on_pair(source,
+        render)` gets each pair as it is made (nothing is kept but the per-frame results)."""
         from tqdm import tqdm
         from face_controller.evaluation import network_inputs
         from neck_controller.posture import matrix_to_euler
         good = [i for i, r in enumerate(source_results) if r.success]
-        activations = np.tile(neutral_activation(), (len(frames), 1))
+        count = len(source_results)
+        activations = np.tile(neutral_activation(), (count, 1))
         if good:
             aus = np.array([source_results[i].au_vector() for i in good])
             # the thesis normalizes each AU over all frames of the input; a single still cannot be
@@ -55,14 +58,15 @@ class Transfer:
             normalize = len(good) >= 2
             activations[good] = self.network.activations(network_inputs(aus, self.network, normalize))
         last = neutral_activation()
-        renders, pending, targets, actual = [], [], [], []
+        pending, targets, actual = [], [], []
         target = np.zeros(3)
         # The renders are read back by a second extractor in a worker thread: MediaPipe and the face
         # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
         from face_perception.extractor import AUExtractor
         reader = AUExtractor(running_mode='image') if still else AUExtractor(running_mode='video')
         with reader, ThreadPoolExecutor(max_workers=1) as worker:  # one worker: frames read in order
-            for i in tqdm(range(len(frames)), desc='transfer', unit='frame', disable=not progress):
+            for i, frame in tqdm(zip(range(count), frames), total=count, desc='transfer', unit='frame',
+                                 disable=not progress):
                 if source_results[i].success:
                     last = activations[i]
                     target = neck_target_from_source_pose(source_results[i].pose_euler)
@@ -81,11 +85,14 @@ class Transfer:
                 else:
                     self.pipeline.model.step(activations[i])
                 image = self.pipeline.renderer.render(head_rotation=head)
-                renders.append(image)
+                if on_pair is not None:
+                    on_pair(frame, image)
                 pending.append(worker.submit(reader.extract, image, None if still else i * 1000.0 / fps))
             transferred = [future.result() for future in pending]
-        return renders, TransferResult(len(frames), source_results, transferred, activations,
-                                       np.array(targets), np.array(actual), np.arange(len(frames)) / fps)
+        if len(transferred) != count:
+            raise ValueError(f'the input gave {len(transferred)} frames on its second reading, {count} on its first')
+        return TransferResult(count, source_results, transferred, activations, np.array(targets), np.array(actual),
+                              np.arange(count) / fps)
 
 
 def side_by_side_frame(source, render, height=360):
@@ -96,33 +103,50 @@ def side_by_side_frame(source, render, height=360):
     return np.hstack([left, right])
 
 
-def write_outputs(out, frames, renders, result, names, fps, still):
-    """Side-by-side video (or grid), AU CSVs, activations CSV, evaluation summary, AU plot."""
+class SideBySideWriter:
+    """source | transferred pairs, written as they come: an mp4 for a video (to a .part file, renamed
+    only once complete), a PNG grid for stills (an image set is small enough to hold)."""
+
+    def __init__(self, out, fps, still):
+        self.out, self.fps, self.still = Path(out), fps, still
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.path = self.out / ('side_by_side.png' if still else 'side_by_side.mp4')
+        self.partial = self.out / 'side_by_side.part.mp4'
+        self.pairs, self.writer = [], None
+
+    def add(self, source, render):
+        import cv2
+        pair = side_by_side_frame(source, render)
+        if self.still:
+            self.pairs.append(pair)
+            return
+        if self.writer is None:
+            h, w = pair.shape[:2]
+            self.writer = cv2.VideoWriter(str(self.partial), cv2.VideoWriter_fourcc(*'mp4v'), self.fps, (w, h))
+        self.writer.write(np.ascontiguousarray(pair[:, :, ::-1]))
+
+    def close(self):
+        import cv2
+        if self.still and self.pairs:
+            width = max(p.shape[1] for p in self.pairs)
+            grid = np.vstack([np.pad(p, ((0, 0), (0, width - p.shape[1]), (0, 0))) for p in self.pairs])
+            cv2.imwrite(str(self.path), grid[:, :, ::-1])
+        elif self.writer is not None:
+            self.writer.release()
+            self.partial.replace(self.path)
+        return self.path
+
+
+def write_outputs(out, result, names, still, side_path):
+    """AU CSVs, activations CSV, evaluation summary, AU plot (the side-by-side is SideBySideWriter's)."""
     import csv
     import json
-
-    import cv2
 
     from face_controller.evaluation import mse_table
     from face_perception.action_units import AU_NAMES
     from face_perception.openface_csv import result_row, write_openface_csv
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    pairs = [side_by_side_frame(f, r) for f, r in zip(frames, renders)]
-    if still:
-        width = max(p.shape[1] for p in pairs)
-        grid = np.vstack([np.pad(p, ((0, 0), (0, width - p.shape[1]), (0, 0))) for p in pairs])
-        side_path = out / 'side_by_side.png'
-        cv2.imwrite(str(side_path), grid[:, :, ::-1])
-    else:
-        side_path = out / 'side_by_side.mp4'
-        partial = out / 'side_by_side.part.mp4'
-        h, w = pairs[0].shape[:2]
-        writer = cv2.VideoWriter(str(partial), cv2.VideoWriter_fourcc(*'mp4v'), fps, (w, h))
-        for p in pairs:
-            writer.write(np.ascontiguousarray(p[:, :, ::-1]))
-        writer.release()
-        partial.replace(side_path)
     stamps = result.timestamps
     write_openface_csv(out / 'source_aus.csv', [result_row(i + 1, 0.0 if still else stamps[i], r)
                                                 for i, r in enumerate(result.source_results)])

@@ -12,23 +12,23 @@ def add_arguments(parser):
     parser.add_argument('--no-neck', action='store_true', help='keep the head still (skip the neck simulation)')
 
 
-def load_frames(spec, max_frames=None):
-    """(frames, fps, still) of any supported input; bags via face_perception.bags."""
+def open_frames(spec, max_frames=None):
+    """(frames, fps, still) of any supported input; `frames()` opens the input anew each call and
+    yields RGB frames, so the input is read twice (AUs first, normalized over the whole input, then
+    the transfer) and never held in memory whole."""
+    from itertools import islice
     from pathlib import Path
     from face_perception.frame_sources import is_still_input, open_source
+    limit = max_frames or None
     path = Path(spec[4:] if spec.startswith('bag:') else spec)
     if spec.startswith('bag:') or (path.is_dir() and (path / 'metadata.yaml').is_file()):
         from face_perception.bags import read_frames
-        bag_frames = [f for _, f in zip(range(max_frames or 10 ** 9), read_frames(str(path)))]
-        if len(bag_frames) >= 2:
-            span = (bag_frames[-1].stamp_ns - bag_frames[0].stamp_ns) / 1e9
-            fps = (len(bag_frames) - 1) / span if span > 0 else 30.0
-        else:
-            fps = 30.0
-        return [f.rgb for f in bag_frames], fps, False
-    source = open_source(spec)
-    frames = [f.rgb for _, f in zip(range(max_frames or 10 ** 9), source)]
-    return frames, source.fps, is_still_input(spec)
+        stamps = [f.stamp_ns for f in islice(read_frames(str(path)), limit)]
+        span = (stamps[-1] - stamps[0]) / 1e9 if len(stamps) >= 2 else 0.0
+        fps = (len(stamps) - 1) / span if span > 0 else 30.0
+        return (lambda: (f.rgb for f in islice(read_frames(str(path)), limit))), fps, False
+    source = open_source(spec)  # raises a clear error for a missing or unreadable input
+    return (lambda: (f.rgb for f in islice(open_source(spec), limit))), source.fps, is_still_input(spec)
 
 
 def run(args):
@@ -36,27 +36,28 @@ def run(args):
     import sys
     import time
     from face_perception.extractor import AUExtractor
-    from neuroface.transfer import Transfer, write_outputs
+    from neuroface.transfer import SideBySideWriter, Transfer, write_outputs
     seconds = {}
     started = time.perf_counter()
-    frames, fps, still = load_frames(args.input, args.max_frames)
-    if not frames:
-        raise ValueError(f'{args.input}: no frames')
-    seconds['read'] = time.perf_counter() - started
-    started = time.perf_counter()
+    frames, fps, still = open_frames(args.input, args.max_frames)
     with AUExtractor(running_mode='image' if still else 'video') as extractor:
-        source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames)]
-    seconds['source_aus'] = time.perf_counter() - started
+        source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames())]
+    if not source_results:
+        raise ValueError(f'{args.input}: no frames')
+    seconds['read_and_source_aus'] = time.perf_counter() - started
     started = time.perf_counter()
     from face_controller.network import ExpressionNetwork, default_weights_path
     network = ExpressionNetwork.load(args.weights or default_weights_path())
     transfer = Transfer(network, size=args.size, use_neck=not args.no_neck)
     seconds['set_up'] = time.perf_counter() - started
     started = time.perf_counter()
-    renders, result = transfer.run(frames, source_results, fps, still=still, progress=sys.stderr.isatty())
-    seconds['simulate_render_read_back'] = time.perf_counter() - started
+    side_by_side = SideBySideWriter(args.output, fps, still)
+    result = transfer.run(frames(), source_results, fps, still=still, progress=sys.stderr.isatty(),
+                          on_pair=side_by_side.add)
+    side_by_side.close()
+    seconds['read_simulate_render_read_back'] = time.perf_counter() - started
     started = time.perf_counter()
-    summary = write_outputs(args.output, frames, renders, result, transfer.network.actuator_names, fps, still)
+    summary = write_outputs(args.output, result, transfer.network.actuator_names, still, side_by_side.path)
     seconds['write'] = time.perf_counter() - started
     summary['seconds'] = {stage: round(value, 2) for stage, value in seconds.items()}
     print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict) or k == 'seconds'}))
