@@ -34,7 +34,7 @@ for name in ('launch', 'launch_ros', 'ros2launch', 'ros2cli', 'launch_xml', 'lau
     print(f'{name:14s} {md.version(name):8s} {md.distribution(name).locate_file("")}')
 print(f'composition_interfaces from {composition_interfaces.__file__}')
 EOF
-echo "ROS_DOMAIN_ID=$ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE=$ROS_AUTOMATIC_DISCOVERY_RANGE; interfaces: $(ls /sys/class/net | tr '\n' ' ')"
+echo "ROS_DOMAIN_ID=$ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE=$ROS_AUTOMATIC_DISCOVERY_RANGE; interfaces: $(ip -o link show | awk -F': ' '{print $2}' | tr '\n' ' ')"
 
 VIDEO="$(python -c "from neuroface.assets import asset_path; print(asset_path('single_face.mp4'))")"
 BAG="$LOG_DIR/single_face_bag"
