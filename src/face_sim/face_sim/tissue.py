@@ -64,21 +64,25 @@ def _membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, 
         t2x = n1 * t1z - n2 * t1y
         t2y = n2 * t1x - n0 * t1z
         t2z = n0 * t1y - n1 * t1x
-        e1 = x[b] - x[a]
-        e2 = x[c] - x[a]
+        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
+        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
         # current edges in the tangent frame: 2 x 2 matrix [[u1, u2], [v1, v2]]
-        u1 = e1[0] * t1x + e1[1] * t1y + e1[2] * t1z
-        v1 = e1[0] * t2x + e1[1] * t2y + e1[2] * t2z
-        u2 = e2[0] * t1x + e2[1] * t1y + e2[2] * t1z
-        v2 = e2[0] * t2x + e2[1] * t2y + e2[2] * t2z
+        u1 = e1x * t1x + e1y * t1y + e1z * t1z
+        v1 = e1x * t2x + e1y * t2y + e1z * t2z
+        u2 = e2x * t1x + e2y * t1y + e2z * t1z
+        v2 = e2x * t2x + e2y * t2y + e2z * t2z
         m = rest_2d_inv[t]
         f00 = u1 * m[0, 0] + u2 * m[1, 0]
         f01 = u1 * m[0, 1] + u2 * m[1, 1]
         f10 = v1 * m[0, 0] + v2 * m[1, 0]
         f11 = v1 * m[0, 1] + v2 * m[1, 1]
-        # closest proper 2D rotation to F
-        ang = np.arctan2(f10 - f01, f00 + f11)
-        co, si = np.cos(ang), np.sin(ang)
+        # closest proper 2D rotation to F: the unit vector along (f00 + f11, f10 - f01)
+        rc, rs = f00 + f11, f10 - f01
+        rn = np.sqrt(rc * rc + rs * rs)
+        if rn > 1e-300:
+            co, si = rc / rn, rs / rn
+        else:
+            co, si = 1.0, 0.0
         w = weight[t]
         for k in range(3):
             if k == 0:
@@ -147,16 +151,16 @@ def _volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs)
     fo = 2 * n_surface
     for t in range(len(prisms)):
         a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
-        e1 = x[b] - x[a]
-        e2 = x[c] - x[a]
-        nx = e1[1] * e2[2] - e1[2] * e2[1]
-        ny = e1[2] * e2[0] - e1[0] * e2[2]
-        nz = e1[0] * e2[1] - e1[1] * e2[0]
-        f1 = x[fo + b] - x[fo + a]
-        f2 = x[fo + c] - x[fo + a]
-        nx += f1[1] * f2[2] - f1[2] * f2[1]
-        ny += f1[2] * f2[0] - f1[0] * f2[2]
-        nz += f1[0] * f2[1] - f1[1] * f2[0]
+        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
+        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
+        nx = e1y * e2z - e1z * e2y
+        ny = e1z * e2x - e1x * e2z
+        nz = e1x * e2y - e1y * e2x
+        f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
+        f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
+        nx += f1y * f2z - f1z * f2y
+        ny += f1z * f2x - f1x * f2z
+        nz += f1x * f2y - f1y * f2x
         hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
         hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
         hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
@@ -310,13 +314,13 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min
             if not checked[t]:
                 continue
             a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
-            e1 = x[b] - x[a]
-            e2 = x[c] - x[a]
-            f1 = x[fo + b] - x[fo + a]
-            f2 = x[fo + c] - x[fo + a]
-            sx = e1[1] * e2[2] - e1[2] * e2[1] + f1[1] * f2[2] - f1[2] * f2[1]
-            sy = e1[2] * e2[0] - e1[0] * e2[2] + f1[2] * f2[0] - f1[0] * f2[2]
-            sz = e1[0] * e2[1] - e1[1] * e2[0] + f1[0] * f2[1] - f1[1] * f2[0]
+            e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
+            e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
+            f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
+            f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
+            sx = e1y * e2z - e1z * e2y + f1y * f2z - f1z * f2y
+            sy = e1z * e2x - e1x * e2z + f1z * f2x - f1x * f2z
+            sz = e1x * e2y - e1y * e2x + f1x * f2y - f1y * f2x
             hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
             hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
             hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
