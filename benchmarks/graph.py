@@ -74,12 +74,20 @@ class Probe:
         self.first_render = None
         from rosgraph_msgs.msg import Clock
         self.node.create_subscription(Clock, '/clock', self._on_clock, 10)
-        self.node.create_subscription(Image, 'camera/image_raw', self._counter('camera/image_raw'),
-                                      qos_profile_sensor_data)
+        # raw: the probe only counts camera frames, it does not pay for deserializing 640x480 images
+        self.node.create_subscription(Image, 'camera/image_raw', self._raw_counter('camera/image_raw'),
+                                      qos_profile_sensor_data, raw=True)
         self.node.create_subscription(JointState, 'face/action_units', self._counter('face/action_units'), 50)
         self.node.create_subscription(JointState, 'face/muscle_activations',
                                       self._counter('face/muscle_activations'), 50)
         self.node.create_subscription(Image, 'face/image', self._on_render, 10)
+
+    def _raw_counter(self, topic):
+        def callback(_):
+            with self.lock:
+                if self.measuring:
+                    self.counts[topic] += 1
+        return callback
 
     def _counter(self, topic):
         def callback(msg):
