@@ -72,7 +72,7 @@ def test_no_inverted_elements(model):
         assert model.inverted_elements() == 0
 
 
-@pytest.mark.xfail(reason='all 55 actuators at 1 (jaw open, slid and twisted) still leaves ~23 folded elements '
+@pytest.mark.xfail(reason='all 55 actuators at 1 (jaw open, slid and twisted) still leaves ~20 folded elements '
                           'at the mouth (docs/face.md)', strict=False)
 def test_no_inverted_elements_all_one(model):
     model.reset()
