@@ -5,6 +5,7 @@ All joints sit at their body origins with axes aligned at the zero posture, so t
 orientation depends only on the 24 joint angles and is computed here without MuJoCo.
 """
 import numpy as np
+from numba import njit
 
 
 def rot_z(a):
@@ -75,10 +76,33 @@ def rotation_error(r_target, r):
 
 def skull_matrix(q):
     """Skull orientation for a 24-vector of joint angles (3 hinges z, y, x per link, base upward)."""
+    return _compose_links(np.ascontiguousarray(q, dtype=np.float64))
+
+
+@njit(cache=True)
+def _compose_links(q):
+    # r = prod over links of Rz(yaw) Ry(pitch) Rx(roll); the posture solver calls this ~30 times per
+    # voluntary-controller tick, where 24 small numpy products per call cost more than the physics
     r = np.eye(3)
-    for link in range(len(q) // 3):
-        yaw, pitch, roll = q[3 * link:3 * link + 3]
-        r = r @ rot_z(yaw) @ rot_y(pitch) @ rot_x(roll)
+    link = np.empty((3, 3))
+    out = np.empty((3, 3))
+    for k in range(q.shape[0] // 3):
+        cz, sz = np.cos(q[3 * k]), np.sin(q[3 * k])
+        cy, sy = np.cos(q[3 * k + 1]), np.sin(q[3 * k + 1])
+        cx, sx = np.cos(q[3 * k + 2]), np.sin(q[3 * k + 2])
+        link[0, 0] = cz * cy
+        link[0, 1] = cz * sy * sx - sz * cx
+        link[0, 2] = cz * sy * cx + sz * sx
+        link[1, 0] = sz * cy
+        link[1, 1] = sz * sy * sx + cz * cx
+        link[1, 2] = sz * sy * cx - cz * sx
+        link[2, 0] = -sy
+        link[2, 1] = cy * sx
+        link[2, 2] = cy * cx
+        for i in range(3):
+            for j in range(3):
+                out[i, j] = r[i, 0] * link[0, j] + r[i, 1] * link[1, j] + r[i, 2] * link[2, j]
+        r[:, :] = out
     return r
 
 
