@@ -32,7 +32,9 @@ MAX_MERGED_SLOTS = 3  # a late face frame catches up the solver iterations of at
 
 
 def to_time_msg(seconds):
-    return Time(sec=int(seconds), nanosec=int(round((seconds % 1.0) * 1e9)) % 1000000000)
+    # whole nanoseconds first: rounding the fraction alone turns 2.9999999999 s into 2.0 s
+    nanoseconds = int(round(seconds * 1e9))
+    return Time(sec=nanoseconds // 1000000000, nanosec=nanoseconds % 1000000000)
 
 
 class Simulator(Node):
@@ -173,7 +175,8 @@ class Simulator(Node):
                 sim_time = self.sim_time
                 if sim_time + 1e-9 < self.next_frame:
                     continue
-                behind = int((sim_time - self.next_frame) // period)  # slots passed while the last frame was made
+                # slots that passed while the last frame was made (1e-9: sim time is a sum of steps)
+                behind = max(0, int((sim_time + 1e-9 - self.next_frame) // period))
                 self.frames_skipped += behind
                 self.next_frame += (behind + 1) * period
                 activation = self.sim.face_activation

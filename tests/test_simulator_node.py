@@ -1,0 +1,59 @@
+"""The simulator node on its own: one face frame per frame slot of simulation time, no more (real
+time) and no fewer (real_time_factor 0: the physics waits for every face frame), and the face
+follows the activations it is sent."""
+import time
+
+import numpy as np
+import pytest
+from sensor_msgs.msg import Image, JointState
+
+pytestmark = [pytest.mark.ros]
+
+
+def stamp_seconds(stamp):
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+@pytest.mark.parametrize('real_time_factor', [0.0, 1.0])
+def test_one_frame_per_slot(node_processes, ros_node, real_time_factor):
+    frames = []
+    ros_node.create_subscription(Image, 'face/image', frames.append, 100)
+    process = node_processes.start('simulator', params={'real_time_factor': real_time_factor, 'max_sim_time': 4.0,
+                                                        'frame_rate_hz': 25.0, 'mesh_rate_hz': 0.0})
+    assert ros_node.spin_until(lambda: process.poll() is not None, timeout=90), 'simulator did not stop at max_sim_time'
+    ros_node.spin_until(lambda: False, timeout=1.0)  # the last frames in flight
+    assert process.returncode == 0, node_processes.log(process)[-2000:]
+    stamps = np.array([stamp_seconds(f.header.stamp) for f in frames])
+    assert np.all(np.diff(stamps) > 0), 'frame stamps (simulation time) must increase: a slot rendered twice?'
+    assert len(frames) <= 4.0 * 25 + 1
+    if real_time_factor == 0.0:
+        assert len(frames) >= 4.0 * 25 - 1, f'{len(frames)} frames for 100 slots in lockstep'
+        assert np.allclose(np.diff(stamps), 0.04, atol=0.011)
+    else:
+        assert len(frames) >= 0.5 * 4.0 * 25, f'only {len(frames)} of 100 slots rendered in real time'
+
+
+def test_face_follows_the_activations(node_processes, ros_node):
+    from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
+    from neuroface.ros_messages import image_to_rgb, named_vector
+    frames = []
+    ros_node.create_subscription(Image, 'face/image', frames.append, 10)
+    publisher = ros_node.create_publisher(JointState, 'face/muscle_activations', 10)
+    node_processes.start('simulator', params={'mesh_rate_hz': 0.0})
+    assert ros_node.spin_until(lambda: len(frames) >= 5, timeout=60)
+    neutral = image_to_rgb(frames[-1]).astype(float)
+    jaw_open = neutral_activation()
+    jaw_open[list(ACTUATOR_NAMES).index('jaw_rotation')] = 1.0
+    sent = time.time()
+    stamp = ros_node.get_clock().now().to_msg()
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline:
+        publisher.publish(named_vector(ACTUATOR_NAMES, jaw_open, stamp))
+        count = len(frames)
+        ros_node.spin_until(lambda: len(frames) > count, timeout=1.0)
+        if stamp_seconds(frames[-1].header.stamp) >= sent - 1.0 and len(frames) > count + 10:
+            break
+    assert stamp_seconds(frames[-1].header.stamp) == pytest.approx(stamp_seconds(stamp)), \
+        'face/image carries the stamp of the activations it shows'
+    changed = np.abs(image_to_rgb(frames[-1]).astype(float) - neutral).mean()
+    assert changed > 1.0, f'opening the jaw changed the render by only {changed:.2f} grey levels on average'
