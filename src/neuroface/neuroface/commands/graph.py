@@ -67,6 +67,10 @@ def run_composed(source, params_file, duration):
     import importlib
     from rclpy.executors import MultiThreadedExecutor
     from neuroface import ros_lifecycle
+    # Every node shares one GIL here, and the simulator's 4 kHz physics loop waits for it behind the
+    # other threads: with the default 5 ms switch interval the physics fell to a real-time factor of
+    # 0.16 (0.8 frames/s); at 0.2 ms it keeps real time (6.9 frames/s; benchmarks/graph.py --mode one-process).
+    sys.setswitchinterval(0.0002)
     stop = ros_lifecycle.init(['--ros-args', '--params-file', params_file])
     classes = {
         'video_source': ('face_perception.nodes.video_source', 'VideoSource'),
