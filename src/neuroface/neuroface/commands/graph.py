@@ -107,7 +107,7 @@ def run_composed(source, params_file, duration):
         for node in nodes:
             if hasattr(node, 'extractor'):
                 node.extractor.close()
-        ros_lifecycle.close(*[simulator.reflex for simulator in nodes if hasattr(simulator, 'reflex')], *nodes)
+        ros_lifecycle.close(*[node.reflex for node in nodes if hasattr(node, 'reflex')], *nodes)
     return 0
 
 
