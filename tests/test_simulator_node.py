@@ -57,3 +57,18 @@ def test_face_follows_the_activations(node_processes, ros_node):
         'face/image carries the stamp of the activations it shows'
     changed = np.abs(image_to_rgb(frames[-1]).astype(float) - neutral).mean()
     assert changed > 1.0, f'opening the jaw changed the render by only {changed:.2f} grey levels on average'
+
+
+def test_face_mesh_marker_for_rviz(node_processes, ros_node):
+    from visualization_msgs.msg import Marker
+    markers = []
+    ros_node.create_subscription(Marker, 'face/mesh', markers.append, 10)
+    node_processes.start('simulator', params={'mesh_rate_hz': 2.0})
+    assert ros_node.spin_until(lambda: len(markers) >= 2, timeout=60), 'no face/mesh marker'
+    marker = markers[-1]
+    assert marker.type == Marker.TRIANGLE_LIST and marker.header.frame_id == 'head'
+    points = np.array([(p.x, p.y, p.z) for p in marker.points])
+    assert len(points) > 0 and len(points) % 3 == 0
+    extent = points.max(axis=0) - points.min(axis=0)
+    assert np.all(np.isfinite(points)) and 0.08 < extent.max() < 0.4, f'face extent {extent} m'
+    assert stamp_seconds(markers[-1].header.stamp) > stamp_seconds(markers[0].header.stamp)
