@@ -5,7 +5,7 @@ the composed reflex_controller node being updated every step, paced to the wall 
 `/clock` and `/neck/joint_states` every tick. The face thread, at `frame_rate_hz` of simulation time,
 moves the skin to the latest `face/muscle_activations`, renders it posed by the neck and publishes
 `face/image` (stamped with the source frame the activations came from) and, at `mesh_rate_hz`, the
-skin as a TRIANGLE_LIST marker. The face solve and MuJoCo release the GIL, so the two threads use two
+skin as a TRIANGLE_LIST marker. The face solve's numba kernels release the GIL, so the two threads use two
 cores; when the face thread falls behind, it merges frame slots (one render, their solver iterations)
 and the physics stays in real time.
 """
