@@ -30,13 +30,16 @@ class TransferResult:
 
 
 class Transfer:
-    """Holds one face model, renderer, neck simulation and extractor; `run` processes a frame list."""
+    """Holds one face model, renderer and neck simulation; `run` transfers a frame sequence and reads
+    the renders back with an extractor of its own."""
 
     def __init__(self, network=None, size=256, use_neck=True):
-        from face_controller.face_pipeline import FacePipeline
         from face_controller.network import ExpressionNetwork, default_weights_path
+        from face_sim.renderer import FaceRenderer
+        from face_sim.tissue import FaceModel
         self.network = network or ExpressionNetwork.load(default_weights_path())
-        self.pipeline = FacePipeline(size, size)
+        self.model = FaceModel()
+        self.renderer = FaceRenderer(size, size, model=self.model)
         self.neck = None
         if use_neck:
             from neck_controller.simulation import NeckSimulation
@@ -63,7 +66,7 @@ class Transfer:
         # The renders are read back by a second extractor in a worker thread: MediaPipe and the face
         # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
         from face_perception.extractor import AUExtractor
-        reader = AUExtractor(running_mode='image') if still else AUExtractor(running_mode='video')
+        reader = AUExtractor(running_mode='image' if still else 'video')
         with reader, ThreadPoolExecutor(max_workers=1) as worker:  # one worker: frames read in order
             for i, frame in tqdm(zip(range(count), frames), total=count, desc='transfer', unit='frame',
                                  disable=not progress):
@@ -81,10 +84,10 @@ class Transfer:
                     actual.append(np.zeros(3))
                 targets.append(np.rad2deg(target))
                 if still:
-                    self.pipeline.model.settle(activations[i])
+                    self.model.settle(activations[i])
                 else:
-                    self.pipeline.model.step(activations[i])
-                image = self.pipeline.renderer.render(head_rotation=head)
+                    self.model.step(activations[i])
+                image = self.renderer.render(head_rotation=head)
                 if on_pair is not None:
                     on_pair(frame, image)
                 pending.append(worker.submit(reader.extract, image, None if still else i * 1000.0 / fps))

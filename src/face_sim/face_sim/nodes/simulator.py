@@ -63,8 +63,8 @@ class Simulator(Node):
         self.sim = HeadSimulation()
         from neck_controller.nodes.reflex_controller import ReflexControllerNode
         self.reflex = ReflexControllerNode(controller=self.sim.neck.reflex)  # composed: same process, same loop
-        self.lock = threading.Lock()            # activation, source stamp and the physics snapshot
-        self.tick = threading.Condition(self.lock)
+        # guards the activation, the source stamp and the physics snapshot; notified every physics tick
+        self.tick = threading.Condition()
         self.source_stamp = None
         self.sim_time = 0.0
         self.next_frame = 0.0                   # simulation time of the face thread's next frame slot
@@ -135,7 +135,7 @@ class Simulator(Node):
     def activation_callback(self, msg):
         try:
             values = vector_values(msg, self.sim.actuator_names)
-            with self.lock:
+            with self.tick:
                 self.sim.set_face_activation(values)
                 self.source_stamp = msg.header.stamp
         except (KeyError, ValueError) as error:

@@ -2,7 +2,8 @@
 au_extractor -> expression_controller; face/head_pose -> voluntary_controller; simulator with the
 reflex controller composed in. Each node runs as its own process (the default, and the one that
 keeps real time on two cores), or with --one-process all are composed in one process under a
-multi-threaded executor (one GIL: measured 0.1-0.4x real time); same topics as the launch files."""
+multi-threaded executor (one GIL: the physics keeps real time, the face renders about half its
+frames); same topics as the launch files."""
 import os
 import signal
 import subprocess
@@ -24,7 +25,7 @@ def add_arguments(parser):
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument('--processes', action='store_true', help='one process per node (the default)')
     mode.add_argument('--one-process', action='store_true',
-                      help='compose every node in this process (multi-threaded executor); slower than real time')
+                      help='compose every node in this process (multi-threaded executor; one GIL, fewer face frames)')
     parser.add_argument('--duration', type=float, default=0.0, help='stop after this many seconds (0: until Ctrl-C)')
     parser.add_argument('--loop', action='store_true', help='loop the video/bag')
     parser.add_argument('--use-sim-time', action='store_true', help='all nodes but the simulator follow /clock')
