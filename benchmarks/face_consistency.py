@@ -26,7 +26,7 @@ def main():
     parser.add_argument('--size', type=int, default=256)
     parser.add_argument('--skip', nargs='*', default=[], choices=['aus', 'expressions', 'detection'])
     args = parser.parse_args()
-    from face_perception.extractor import AUExtractor
+    from face_perception.extractor import PIXEL_SHIFTS, AUExtractor
     from face_sim.expressions import BASIC_EXPRESSIONS, expression_activation
     from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES, activation_from_dict, load_muscle_config, neutral_activation
     from face_sim.renderer import FaceRenderer
@@ -41,25 +41,37 @@ def main():
         r = extractor.extract(renderer.render())
         return r.success, r.aus
 
-    ok, neutral = aus(neutral_activation())
+    def mean_aus(a):
+        """Mean and standard deviation over pixel-shifted copies (the detector's jitter, see extract_mean)."""
+        model.reset()
+        model.settle(a)
+        found = extractor.extract_mean(renderer.render())
+        return (True, *found) if found else (False, None, None)
+
+    ok, neutral, _ = mean_aus(neutral_activation())
     if not ok:
         raise SystemExit('neutral render not detected')
-    result = {}
+    result = {'reading': f'mean over {len(PIXEL_SHIFTS)} renders shifted by up to 2 px, minus the same for neutral'}
     rows = []
     if 'aus' not in args.skip:
         for au, muscles in load_muscle_config()['au_muscles'].items():
-            values = []
+            values, sds = [], []
             for level in LEVELS:
-                found, r = aus(activation_from_dict({m: level for m in muscles}))
+                found, r, sd = mean_aus(activation_from_dict({m: level for m in muscles}))
                 values.append(round(float(r[au] - neutral[au]), 3) if found else None)
+                sds.append(round(float(sd[au]), 3) if found else None)
             monotonic = None not in values and all(b >= a for a, b in zip(values, values[1:])) and values[-1] > values[0]
-            rows.append({'au': au, 'muscles': muscles, 'values': values, 'monotonic': monotonic})
+            # the largest fall from one level to the next, against the standard error of a mean of the shifts
+            dip = max([0.0] + [a - b for a, b in zip(values, values[1:]) if None not in (a, b)])
+            rows.append({'au': au, 'muscles': muscles, 'values': values, 'sd_over_shifts': sds,
+                         'monotonic': monotonic, 'largest_dip': round(dip, 3),
+                         'standard_error': round(max(s for s in sds if s is not None) / np.sqrt(len(PIXEL_SHIFTS)), 3)})
         result['monotonic_aus'] = sum(r['monotonic'] for r in rows)
         result['aus'] = rows
     expressions = []
     if 'expressions' not in args.skip:
         for name in BASIC_EXPRESSIONS:
-            found, r = aus(expression_activation(name, 1.0))
+            found, r, _ = mean_aus(expression_activation(name, 1.0))
             rise = {au: (round(float(r[au] - neutral[au]), 3) if found else None) for au in SIGNATURES[name]}
             shown = found and all(v > CLEAR_RISE for v in rise.values())
             expressions.append({'expression': name, 'detected': found, 'signature': rise, 'shown': bool(shown)})
@@ -77,11 +89,13 @@ def main():
     os.makedirs(os.path.dirname(os.path.abspath(args.table)), exist_ok=True)
     with open(args.table, 'w') as f:
         if rows:
-            f.write('| AU | muscle(s) | ' + ' | '.join(f'a={v}' for v in LEVELS) + ' | monotonic |\n')
-            f.write('|---|---|' + '---|' * len(LEVELS) + '---|\n')
+            f.write(f"AU rise over neutral, {result['reading']}; largest dip between levels against the standard "
+                    'error of such a mean.\n\n')
+            f.write('| AU | muscle(s) | ' + ' | '.join(f'a={v}' for v in LEVELS) + ' | monotonic | largest dip | s.e. |\n')
+            f.write('|---|---|' + '---|' * len(LEVELS) + '---|---|---|\n')
             for r in rows:
                 f.write(f"| {r['au']} | {', '.join(r['muscles'])} | " + ' | '.join(str(v) for v in r['values'])
-                        + f" | {r['monotonic']} |\n")
+                        + f" | {r['monotonic']} | {r['largest_dip']} | {r['standard_error']} |\n")
         if expressions:
             f.write('\n| expression | signature AU rise over neutral | shown |\n|---|---|---|\n')
             for e in expressions:

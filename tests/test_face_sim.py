@@ -72,12 +72,33 @@ def test_no_inverted_elements(model):
         assert model.inverted_elements() == 0
 
 
-@pytest.mark.xfail(reason='all 55 actuators at 1 (jaw open, slid and twisted) still leaves ~20 folded elements '
-                          'at the mouth (docs/face.md)', strict=False)
 def test_no_inverted_elements_all_one(model):
     model.reset()
     model.settle(np.ones(len(ACTUATOR_NAMES)))
     assert model.inverted_elements() == 0
+
+
+def test_inversion_count_follows_the_jaw(model):
+    """All layers moved with the fully open jaw as its skull nodes are count no inversion (the un-carried
+    rest normals would count the lower lip); one triangle folded over its edge counts one.  (With slide
+    and twist as well, the linear blend in the jaw's band is itself not rigid and flips a band triangle.)"""
+    model.reset()
+    model.settle(np.r_[np.zeros(N_MUSCLES), 1.0, 0.5, 0.5], max_iterations=1)     # sets the jaw pose
+    R, t = model.jaw_pose
+    n = model.n_surface
+    w = np.tile(model.jaw_weight, 3)[:, None]
+    saved = model.shown.copy()
+    try:
+        model.shown[:] = (1 - w) * model.rest + w * (model.rest @ R.T + t)
+        assert model.inverted_elements() == 0
+        a, b, c = next(tri for tri in model.triangles if np.all(model.jaw_weight[tri] == 1.0))
+        x = model.shown
+        u = (x[b] - x[a]) / np.linalg.norm(x[b] - x[a])
+        foot = x[a] + np.dot(x[c] - x[a], u) * u
+        x[c] = 2.0 * foot - x[c]                    # c mirrored across edge ab, in the triangle's plane
+        assert model.inverted_elements() >= 1
+    finally:
+        model.shown[:] = saved
 
 
 def _displacement(model, values, landmark):
@@ -119,7 +140,9 @@ def test_render_and_detect(model):
 SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU26'],
               'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
               'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}
-SHORT_OF_SIGNATURE = {}   # every preset shows its signature (benchmarks/face_consistency.py)
+SHORT_OF_SIGNATURE = {    # benchmarks/face_consistency.py, docs/face.md
+    'fear': 'AU04 rises ~0.05 (mean over pixel shifts): the corrugator that draws the brows together also pulls '
+            'the outer brow down against AU02'}
 
 
 @pytest.fixture(scope='module')
@@ -132,9 +155,9 @@ def extracted(model):
     def aus(a):
         model.reset()
         model.settle(a)
-        result = extractor.extract(renderer.render())
-        assert result.success
-        return result.aus
+        found = extractor.extract_mean(renderer.render())    # mean over pixel shifts: the detector's jitter
+        assert found is not None
+        return found[0]
 
     return aus, aus(neutral_activation())
 

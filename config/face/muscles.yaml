@@ -14,11 +14,11 @@ muscles:
   - {name: frontalis_lateralis, type: linear, aus: [AU02], attachment: {landmark: 67, offset: [-0.6, 3.0, -1.8], depth: 0.6},
      insertion: {landmark: 105, offset: [-0.6, 0.0, -0.2]}, width: 1.4, reach: 0.15, force: 2.4}
   - {name: corrugator_supercilii, type: linear, aus: [AU04], attachment: {landmark: 168, offset: [-0.5, 0.6, -0.6], depth: 0.6},
-     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 7.5}
+     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 6.0}
   - {name: depressor_supercilii, type: linear, aus: [AU04], attachment: {landmark: 6, offset: [-0.7, -1.0, -0.5], depth: 0.5},
-     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 9.0}
+     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 7.2}
   - {name: procerus, type: linear, aus: [AU04, AU09], attachment: {landmark: 197, offset: [-0.35, 0.0, 0.0], depth: 0.5},
-     insertion: {landmark: 9, offset: [-0.45, -0.2, 0.0]}, width: 0.8, reach: 0.3, force: 3.75}
+     insertion: {landmark: 9, offset: [-0.45, -0.2, 0.0]}, width: 0.8, reach: 0.3, force: 3.0}
   - {name: levator_palpebrae_superioris, type: linear, aus: [AU05], attachment: {landmark: 159, offset: [0.0, 0.8, -3.0], depth: 0.0},
      insertion: {landmark: 159, offset: [0.0, 0.0, 0.0]}, width: 1.1, reach: 0.05, force: 1.2}
   - {name: orbicularis_oculi_orbitalis, type: sphincter, aus: [AU06], centre: {landmarks: [33, 133], offset: [0.0, 0.5, 0.0]},

@@ -23,7 +23,9 @@ springs:                   # uni-axial spring constants c_j (A.5), force units p
 muscle_layer_share: [0.3, 0.3, 0.4]   # muscle force on epidermis, dermal-fatty, fascia (insertion in the dermis)
 anti_inversion:                # projection after each iteration (strain limiting, position-based)
   min_area_ratio: 0.15         # an epidermis triangle whose area (signed, about its rest normal) falls below
-                               # this fraction of rest is reset to the closest rotation of its rest shape
+                               # this fraction of rest is moved toward the closest rotation of its rest shape ...
+  release_ratio: 1.2           # ... until its area is this many times that fraction (a full reset never settles)
+  shown_min_area_ratio: 0.25   # the surface shown gets one full pass with this limit (not fed back)
   sweeps: 60
   min_thickness_ratio: 0.6     # epidermis stays this fraction of its rest depth above the fascia ...
   max_shear_ratio: 0.8         # ... and slides over it by at most this many rest depths

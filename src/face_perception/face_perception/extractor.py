@@ -8,6 +8,7 @@ from face_perception.head_pose import euler_xyz, quaternion_from_rotation, rotat
 from face_perception.landmarker import FaceLandmarker
 
 FACE_SELECTIONS = ('largest', 'central', 'first')
+PIXEL_SHIFTS = ((0, 0), (1, 0), (0, 1), (-1, 0), (0, -1), (2, 1), (-1, 2))
 
 
 @dataclass
@@ -77,6 +78,23 @@ class AUExtractor:
                           pose_quaternion=tuple(quaternion_from_rotation(rotation)),
                           translation_mm=tuple(translation_mm(face.transform)),
                           landmarks=face.pixel_landmarks(), features=features, faces_found=len(faces))
+
+    def extract_mean(self, rgb, shifts=PIXEL_SHIFTS):
+        """AUs of a still as the mean over copies shifted by a pixel or two (`shifts`, (dy, dx)).
+
+        MediaPipe's reading of one rendered face moves with a one-pixel shift by about 0.03 (AU04,
+        AU09) to 0.1 (AU06) on the 0-5 scale; averaging brings a small rise above that.  Returns
+        (mean, standard deviation) dicts over the shifts that found a face, or None if none did."""
+        readings = []
+        for dy, dx in shifts:
+            result = self.extract(np.ascontiguousarray(np.roll(rgb, (dy, dx), axis=(0, 1))))
+            if result.success:
+                readings.append(result.au_vector())
+        if not readings:
+            return None
+        readings = np.array(readings)
+        mean, sd = readings.mean(axis=0), readings.std(axis=0)
+        return dict(zip(AU_NAMES, mean.tolist())), dict(zip(AU_NAMES, sd.tolist()))
 
     def close(self):
         self.landmarker.close()

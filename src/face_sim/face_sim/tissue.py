@@ -211,9 +211,12 @@ def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radiu
                     x[v, 2] = eye_centre[e, 2] + dz * s
 
 
+FULL_SWEEP_EVERY = 10
+
+
 @numba.njit(cache=True, nogil=True)
-def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, sweeps, node_normal, rest_thickness,
-                 min_thickness, max_shear, n_surface):
+def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, release, sweeps, node_normal,
+                 rest_thickness, min_thickness, max_shear, n_surface):
     """Anti-inversion projection (position-based strain limiting): (1) an epidermis triangle whose signed
     area about its reference normal drops below `min_ratio` x rest is replaced, in its tangent plane, by the
     closest proper rotation of its rest shape about its centroid (normal components kept); a few
@@ -243,9 +246,18 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             x[i, 0] -= f * tx; x[i, 1] -= f * ty; x[i, 2] -= f * tz
             x[fo + i, 0] += f * tx; x[fo + i, 1] += f * ty; x[fo + i, 2] += f * tz
             fixes += 1
+    # Gauss-Seidel sweeps: a sweep over every triangle, then sweeps over the ones found folded so far,
+    # with another full sweep every FULL_SWEEP_EVERY sweeps or when the folded ones all pass
+    n_tri = len(triangles)
+    seen = np.zeros(n_tri, dtype=np.bool_)
+    active = np.empty(n_tri, dtype=np.int64)
+    n_active = 0
+    full = True
     for sweep in range(sweeps):
         changed = 0
-        for t in range(len(triangles)):
+        full = full or sweep % FULL_SWEEP_EVERY == 0
+        for k in range(n_tri if full else n_active):
+            t = k if full else active[k]
             a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
             n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
             e1x = x[b, 0] - x[a, 0]; e1y = x[b, 1] - x[a, 1]; e1z = x[b, 2] - x[a, 2]
@@ -254,6 +266,10 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             if area >= min_ratio * rest_area[t]:
                 continue
             changed += 1
+            if not seen[t]:
+                seen[t] = True
+                active[n_active] = t
+                n_active += 1
             if abs(n0) < 0.9:
                 t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
             else:
@@ -287,17 +303,45 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
                 s01 += ru * q[k, 1] - rv * q[k, 0]
             ang = np.arctan2(s01, s00)
             co, si = np.cos(ang), np.sin(ang)
+            # move toward that target only as far as the area needs (to `release` x the limit): a full
+            # reset is a jump that the next global solve undoes, and the two never settle
+            g = np.empty((3, 2))
+            for k in range(3):
+                ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
+                g[k, 0] = co * ru - si * rv - q[k, 0]
+                g[k, 1] = si * ru + co * rv - q[k, 1]
+            e1u, e1v = q[1, 0] - q[0, 0], q[1, 1] - q[0, 1]
+            e2u, e2v = q[2, 0] - q[0, 0], q[2, 1] - q[0, 1]
+            d1u, d1v = g[1, 0] - g[0, 0], g[1, 1] - g[0, 1]
+            d2u, d2v = g[2, 0] - g[0, 0], g[2, 1] - g[0, 1]
+            # 2 x area along the blend: c0 + c1 s + c2 s^2, s in [0, 1]
+            c0 = e1u * e2v - e1v * e2u - 2.0 * min(release * min_ratio, 1.0) * rest_area[t]
+            c1 = e1u * d2v - e1v * d2u + d1u * e2v - d1v * e2u
+            c2 = d1u * d2v - d1v * d2u
+            s = 1.0
+            if abs(c2) > 1e-14:
+                disc = c1 * c1 - 4.0 * c2 * c0
+                if disc >= 0.0:
+                    root = np.sqrt(disc)
+                    for cand in ((-c1 - root) / (2.0 * c2), (-c1 + root) / (2.0 * c2)):
+                        if 0.0 < cand < s:
+                            s = cand
+            elif abs(c1) > 1e-14 and 0.0 < -c0 / c1 < 1.0:
+                s = -c0 / c1
             for k in range(3):
                 v = vs[k]
-                ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
-                du = co * ru - si * rv - q[k, 0]
-                dv = si * ru + co * rv - q[k, 1]
+                du = s * g[k, 0]
+                dv = s * g[k, 1]
                 x[v, 0] += du * t1x + dv * t2x
                 x[v, 1] += du * t1y + dv * t2y
                 x[v, 2] += du * t1z + dv * t2z
         fixes += changed
         if changed == 0:
-            break
+            if full:
+                break
+            full = True
+        else:
+            full = False
     return fixes
 
 
@@ -405,8 +449,8 @@ class FaceModel:
         # the gaps scale with local thickness, like the layers
         self.min_gap_scale = thin
         ai = cfg['anti_inversion']
-        self.anti_inversion = (float(ai['min_area_ratio']), int(ai['sweeps']), float(ai['min_thickness_ratio']),
-                               float(ai['max_shear_ratio']))
+        self.anti_inversion = (float(ai['min_area_ratio']), float(ai['release_ratio']), int(ai['sweeps']),
+                               float(ai['min_thickness_ratio']), float(ai['max_shear_ratio']))
         self.rest_triangle_area = 0.5 * np.linalg.norm(np.cross(rest_skin[self.triangles[:, 1]] - rest_skin[self.triangles[:, 0]],
                                                                 rest_skin[self.triangles[:, 2]] - rest_skin[self.triangles[:, 0]]), axis=1)
         self.rest_thickness = np.linalg.norm(self.rest[:n] - self.rest[2 * n:], axis=1)
@@ -433,7 +477,9 @@ class FaceModel:
         self.iterations_per_frame = int(cfg['solver']['iterations_per_frame'])
         self.chebyshev_rho = float(cfg['solver']['chebyshev_rho'])
         self.min_gap_now = self.min_gap * 0.5
+        self.shown_min_area_ratio = float(ai['shown_min_area_ratio'])
         self.x = self.rest.copy()
+        self.shown = self.rest.copy()
         self.skull = self.rest_skull.copy()
         self._x_all = np.vstack([self.x, self.skull])
         self.last_activation = None
@@ -635,7 +681,7 @@ class FaceModel:
         ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
         self.reference_normals = ref / np.linalg.norm(ref, axis=1, keepdims=True)
 
-    def _iterate(self, activation, iterations, project_every=True):
+    def _iterate(self, activation, iterations):
         """Local/global iterations with Chebyshev semi-iterative acceleration (Wang 2015); the schedule
         restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration."""
         n = self.n_surface
@@ -663,28 +709,29 @@ class FaceModel:
             self._apply_blink(x_new, activation)
             _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
-            # last: no constraint may leave an element inverted (the projection moves nodes in-plane); in
-            # per-frame steps only the frame's final iterate needs it (the next frame starts from it)
-            if project_every or k == iterations - 1:
-                self._project_inversions(x_new)
+            # last: the anti-inversion projection of every iterate (see _show for the surface shown)
+            self._project_inversions(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
         return change
 
-    def _project_inversions(self, x_new):
-        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix)."""
+    def _project_inversions(self, x_new, ratio=None, release=None):
+        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix); `ratio` and
+        `release` override the configured area limit and how far past it a folded triangle is moved."""
         n = self.n_surface
-        ratio, sweeps, thickness, max_shear = self.anti_inversion
+        ratio_, release_, sweeps, thickness, max_shear = self.anti_inversion
+        ratio = ratio_ if ratio is None else ratio
+        release = release_ if release is None else release
         for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
             _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
-                         self.layer_rest_area[layer], ratio, sweeps, self.skull_normal_now, self.rest_thickness,
+                         self.layer_rest_area[layer], ratio, release, sweeps, self.skull_normal_now, self.rest_thickness,
                          thickness if layer == 2 else -1e9, max_shear, n)
         for _ in range(4):          # prisms and skin triangles until neither needs a fix
             fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
                                self.rest_prism_rate, ratio, 10, 0.05, n)
             fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
-                                  self.layer_rest_area[0], ratio, sweeps, self.skull_normal_now,
+                                  self.layer_rest_area[0], ratio, release, sweeps, self.skull_normal_now,
                                   self.rest_thickness, -1e9, max_shear, n)
             if fixed == 0:
                 break
@@ -693,7 +740,8 @@ class FaceModel:
         """One video frame: a few local/global iterations from the previous state.  Returns epidermis N x 3."""
         activation = self._check(activation)
         self._set_skull(activation)
-        self._iterate(activation, iterations or self.iterations_per_frame, project_every=False)
+        self._iterate(activation, iterations or self.iterations_per_frame)
+        self._show()
         self.last_activation = activation
         return self.skin
 
@@ -707,11 +755,20 @@ class FaceModel:
         for _ in range(0, max_iterations, 20):
             if self._iterate(activation, 20) < tolerance:
                 break
+        self._show()
         self.last_activation = activation
         return self.skin
 
+    def _show(self):
+        """The surface shown (rendered, read for landmarks) is the solver state with a final full
+        anti-inversion pass.  That pass is not fed back: inside the iteration the projection moves a
+        folded triangle only just past the limit, so solve and projection can settle together."""
+        self.shown = self.x.copy()
+        self._project_inversions(self.shown, ratio=self.shown_min_area_ratio)
+
     def reset(self):
         self.x = self.rest.copy()
+        self.shown = self.rest.copy()
         self._set_skull(np.r_[np.zeros(N_MUSCLES), 0.0, 0.5, 0.5])
 
     def _check(self, activation):
@@ -724,7 +781,8 @@ class FaceModel:
 
     @property
     def skin(self):
-        return self.x[:self.n_surface]
+        """Epidermis positions as shown (see _show)."""
+        return self.shown[:self.n_surface]
 
     @property
     def rest_skin(self):
@@ -739,13 +797,14 @@ class FaceModel:
         return self.skin[:N_LANDMARKS]
 
     def inverted_elements(self):
-        """Count of epidermis triangles flipped against their rest normal plus prisms turned inside out."""
+        """Count of epidermis triangles flipped against their rest normal plus prisms turned inside out.
+
+        A triangle's rest normal is carried by the jaw as far as its nodes ride on it (the frame the
+        anti-inversion projection works in): the lower lip turned with a 20-degree jaw is not inverted."""
         t = self.triangles
         x = self.skin
         normals = np.cross(x[t[:, 1]] - x[t[:, 0]], x[t[:, 2]] - x[t[:, 0]])
-        r = self.rest_skin
-        rest_normals = np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
-        flipped = int(np.sum(np.einsum('ij,ij->i', normals, rest_normals) <= 0))
-        volume = self._prism_volumes(self.x)
+        flipped = int(np.sum(np.einsum('ij,ij->i', normals, self.reference_normals) <= 0))
+        volume = self._prism_volumes(self.shown)
         inside_out = int(np.sum((volume * np.sign(self.rest_volume) <= 0) & self.checked_prisms))
         return flipped + inside_out
