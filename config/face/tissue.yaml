@@ -21,7 +21,7 @@ springs:                   # uni-axial spring constants c_j (A.5), force units p
   lip_skull_factor: 0.35       # lips are held to the teeth loosely
   lip_membrane_gain: 4.0       # membrane weight x (1 + gain) over the lips and mouth corners (anti-folding)
 muscle_layer_share: [0.3, 0.3, 0.4]   # muscle force on epidermis, dermal-fatty, fascia (insertion in the dermis)
-anti_inversion:                # projection after each iteration (strain limiting, position-based)
+anti_inversion:                # projection after each iteration of a settle, the last of a frame (position-based)
   min_area_ratio: 0.15         # an epidermis triangle whose area (signed, about its rest normal) falls below
                                # this fraction of rest is moved toward the closest rotation of its rest shape ...
   release_ratio: 1.2           # ... until its area is this many times that fraction (a full reset never settles)
@@ -39,7 +39,9 @@ solver:
   iterations_per_frame: 4      # local/global iterations per video frame, warm-started
   settle_iterations: 200       # for still images
   settle_tolerance_cm: 2.0e-4
-  chebyshev_rho: 0.9           # spectral-radius estimate for the Chebyshev acceleration
+  chebyshev_rho: 0.9           # spectral-radius estimate for the Chebyshev acceleration (settle: rounds of 20)
+  chebyshev_rho_step: 0.5      # the same for the 4 iterations of a video frame: 0.9 there restarts a strong
+                               # over-relaxation every frame, and strong activations jittered up to 0.3 cm a frame
 eyes:
   radius: 1.15
   lid_ellipse: [1.9, 1.15]     # semi-axes (x, y) of the lid region around each eye opening

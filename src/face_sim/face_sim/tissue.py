@@ -476,6 +476,7 @@ class FaceModel:
         self.muscle_layer_share = share / share.sum()
         self.iterations_per_frame = int(cfg['solver']['iterations_per_frame'])
         self.chebyshev_rho = float(cfg['solver']['chebyshev_rho'])
+        self.chebyshev_rho_step = float(cfg['solver']['chebyshev_rho_step'])
         self.min_gap_now = self.min_gap * 0.5
         self.shown_min_area_ratio = float(ai['shown_min_area_ratio'])
         self.x = self.rest.copy()
@@ -681,14 +682,14 @@ class FaceModel:
         ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
         self.reference_normals = ref / np.linalg.norm(ref, axis=1, keepdims=True)
 
-    def _iterate(self, activation, iterations):
+    def _iterate(self, activation, iterations, rho=None, project_every=True):
         """Local/global iterations with Chebyshev semi-iterative acceleration (Wang 2015); the schedule
         restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration."""
         n = self.n_surface
         x_all = self._x_all
         x_all[self.n_free:] = self.skull
         has_skull = self.lid_weight < 0.5
-        rho = self.chebyshev_rho
+        rho = self.chebyshev_rho if rho is None else rho
         previous = self.x
         omega = 1.0
         change = 0.0
@@ -709,8 +710,10 @@ class FaceModel:
             self._apply_blink(x_new, activation)
             _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
-            # last: the anti-inversion projection of every iterate (see _show for the surface shown)
-            self._project_inversions(x_new)
+            # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
+            # only the frame's final iterate needs it (the next frame starts from it)
+            if project_every or k == iterations - 1:
+                self._project_inversions(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
@@ -740,7 +743,8 @@ class FaceModel:
         """One video frame: a few local/global iterations from the previous state.  Returns epidermis N x 3."""
         activation = self._check(activation)
         self._set_skull(activation)
-        self._iterate(activation, iterations or self.iterations_per_frame)
+        self._iterate(activation, iterations or self.iterations_per_frame, rho=self.chebyshev_rho_step,
+                      project_every=False)
         self._show()
         self.last_activation = activation
         return self.skin
