@@ -217,12 +217,13 @@ FULL_SWEEP_EVERY = 10
 @numba.njit(cache=True, nogil=True)
 def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, release, sweeps, node_normal,
                  rest_thickness, min_thickness, max_shear, n_surface):
-    """Anti-inversion projection (position-based strain limiting): (1) an epidermis triangle whose signed
-    area about its reference normal drops below `min_ratio` x rest is replaced, in its tangent plane, by the
-    closest proper rotation of its rest shape about its centroid (normal components kept); a few
-    Gauss-Seidel sweeps settle neighbours; (0, first) each epidermis node is kept `min_thickness` x its rest depth
-    above its fascia node along the surface normal and slides over it by at most `max_shear` x that depth,
-    so no prism turns inside out (min_thickness <= -1 skips this part).  Returns fixes made."""
+    """Anti-inversion projection (position-based strain limiting): (1) a triangle whose signed area about
+    its reference normal drops below `min_ratio` x rest is moved, in its tangent plane, toward the closest
+    proper rotation of its rest shape about its centroid (normal components kept) until its area is
+    `release` x that limit; Gauss-Seidel sweeps settle neighbours; (0, first) each epidermis node is kept
+    `min_thickness` x its rest depth above its fascia node along the surface normal and slides over it by
+    at most `max_shear` x that depth, so no prism turns inside out (min_thickness <= -1 skips this part).
+    Returns fixes made."""
     fixes = 0
     fo = 2 * n_surface
     for i in range(n_surface):
@@ -719,13 +720,12 @@ class FaceModel:
             self.x = x_new
         return change
 
-    def _project_inversions(self, x_new, ratio=None, release=None):
-        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix); `ratio` and
-        `release` override the configured area limit and how far past it a folded triangle is moved."""
+    def _project_inversions(self, x_new, ratio=None):
+        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix); `ratio` overrides
+        the configured area limit."""
         n = self.n_surface
-        ratio_, release_, sweeps, thickness, max_shear = self.anti_inversion
-        ratio = ratio_ if ratio is None else ratio
-        release = release_ if release is None else release
+        min_ratio, release, sweeps, thickness, max_shear = self.anti_inversion
+        ratio = min_ratio if ratio is None else ratio
         for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
             _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
                          self.layer_rest_area[layer], ratio, release, sweeps, self.skull_normal_now, self.rest_thickness,
@@ -764,9 +764,10 @@ class FaceModel:
         return self.skin
 
     def _show(self):
-        """The surface shown (rendered, read for landmarks) is the solver state with a final full
-        anti-inversion pass.  That pass is not fed back: inside the iteration the projection moves a
-        folded triangle only just past the limit, so solve and projection can settle together."""
+        """The surface shown (rendered, read for landmarks) is the solver state after one more
+        anti-inversion pass with the stricter `shown_min_area_ratio`.  That pass is not fed back: inside
+        the iteration the projection moves a folded triangle only just past the looser limit, so solve and
+        projection can settle together, and it leaves a few elements folded that this pass clears."""
         self.shown = self.x.copy()
         self._project_inversions(self.shown, ratio=self.shown_min_area_ratio)
 
