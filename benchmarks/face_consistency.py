@@ -35,17 +35,14 @@ def main():
     renderer = FaceRenderer(args.size, args.size, model=model)
     extractor = AUExtractor(running_mode='image')
 
-    def aus(a, iterations=None):
+    def render(a, iterations=None):
         model.reset()
         model.settle(a, max_iterations=iterations)
-        r = extractor.extract(renderer.render())
-        return r.success, r.aus
+        return renderer.render()
 
     def mean_aus(a):
         """Mean and standard deviation over pixel-shifted copies (the detector's jitter, see extract_mean)."""
-        model.reset()
-        model.settle(a)
-        found = extractor.extract_mean(renderer.render())
+        found = extractor.extract_mean(render(a))
         return (True, *found) if found else (False, None, None)
 
     ok, neutral, _ = mean_aus(neutral_activation())
@@ -83,7 +80,7 @@ def main():
         detected = 0
         for k in range(args.samples):
             a, _, _ = sampler.sample(rng, EXPRESSIONS[k % len(EXPRESSIONS)])
-            detected += aus(a, args.sample_iterations)[0]
+            detected += extractor.extract(render(a, args.sample_iterations)).success
         result['detection_rate'] = detected / max(args.samples, 1)
         result['samples'] = args.samples
     os.makedirs(os.path.dirname(os.path.abspath(args.table)), exist_ok=True)

@@ -19,7 +19,6 @@ class HeadSimulation:
         self.neck = NeckSimulation(voluntary=False)
         self.face = FaceModel()
         self.renderer = None
-        self._marker_triangles = None
         self.actuator_names = list(ACTUATOR_NAMES)
         self.face_activation = neutral_activation()
         self.face_iterations = face_iterations
@@ -66,10 +65,6 @@ class HeadSimulation:
         the canonical mesh's resolution: subdivision keeps the original vertices' indices, so the
         canonical triangles index the simulated skin directly (4x fewer than the render's; a marker
         is one Python object per corner, and the full mesh's 10,740 corners stalled the face thread)."""
-        if self._marker_triangles is None:
-            from face_sim.mesh import hole_triangles, load_canonical_mesh
-            _, _, triangles = load_canonical_mesh()
-            self._marker_triangles = triangles[~hole_triangles(triangles)]
         rotation = self.head_rotation() if head_rotation is None else head_rotation
         vertices = (self.face.skin @ rotation.T) / 100.0  # cm -> m
-        return vertices, self._marker_triangles
+        return vertices, self.face.surface.coarse_triangles

@@ -95,11 +95,13 @@ class FaceSurface:
     triangles: np.ndarray   # T x 3, eyes and mouth open
     normals: np.ndarray     # N x 3 outward
     boundary: np.ndarray    # indices of vertices on the eye, mouth and face-oval boundaries
+    coarse_triangles: np.ndarray  # the canonical mesh's open triangles: subdivision keeps vertex indices
 
 
 def build_surface(subdivisions=1, bundle_path=None):
     vertices, uv, triangles = load_canonical_mesh(bundle_path)
     triangles = triangles[~hole_triangles(triangles)]
+    coarse = triangles
     for _ in range(subdivisions):
         n = len(vertices)
         vertices, uv, triangles, _ = subdivide(vertices, uv, triangles)
@@ -107,4 +109,4 @@ def build_surface(subdivisions=1, bundle_path=None):
     edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
     boundary = np.unique(unique[counts == 1])
-    return FaceSurface(vertices, uv, triangles, vertex_normals(vertices, triangles), boundary)
+    return FaceSurface(vertices, uv, triangles, vertex_normals(vertices, triangles), boundary, coarse)

@@ -254,6 +254,9 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
     active = np.empty(n_tri, dtype=np.int64)
     n_active = 0
     full = True
+    p = np.empty((3, 2))        # per-triangle scratch: rest corners, current corners, corner moves
+    q = np.empty((3, 2))
+    g = np.empty((3, 2))
     for sweep in range(sweeps):
         changed = 0
         full = full or sweep % FULL_SWEEP_EVERY == 0
@@ -281,7 +284,6 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             t2y = n2 * t1x - n0 * t1z
             t2z = n0 * t1y - n1 * t1x
             # rest vertex positions in 2D relative to vertex a: 0, e1, -e3 (rest_2d rows are edges ab, bc, ca)
-            p = np.empty((3, 2))
             p[0, 0] = 0.0; p[0, 1] = 0.0
             p[1, 0] = rest_2d[t, 0, 0]; p[1, 1] = rest_2d[t, 0, 1]
             p[2, 0] = -rest_2d[t, 2, 0]; p[2, 1] = -rest_2d[t, 2, 1]
@@ -292,7 +294,6 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             cz = (x[a, 2] + x[b, 2] + x[c, 2]) / 3.0
             # current positions in 2D about the centroid; best rotation (2D Procrustes)
             s00 = 0.0; s01 = 0.0
-            q = np.empty((3, 2))
             vs = (a, b, c)
             for k in range(3):
                 v = vs[k]
@@ -306,7 +307,6 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             co, si = np.cos(ang), np.sin(ang)
             # move toward that target only as far as the area needs (to `release` x the limit): a full
             # reset is a jump that the next global solve undoes, and the two never settle
-            g = np.empty((3, 2))
             for k in range(3):
                 ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
                 g[k, 0] = co * ru - si * rv - q[k, 0]
@@ -768,7 +768,7 @@ class FaceModel:
         anti-inversion pass with the stricter `shown_min_area_ratio`.  That pass is not fed back: inside
         the iteration the projection moves a folded triangle only just past the looser limit, so solve and
         projection can settle together, and it leaves a few elements folded that this pass clears."""
-        self.shown = self.x.copy()
+        np.copyto(self.shown, self.x)
         self._project_inversions(self.shown, ratio=self.shown_min_area_ratio)
 
     def reset(self):
