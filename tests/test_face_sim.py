@@ -141,7 +141,7 @@ SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU2
               'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
               'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}
 SHORT_OF_SIGNATURE = {    # benchmarks/face_consistency.py, docs/face.md
-    'fear': 'AU04 rises ~0.05 (mean over pixel shifts): the corrugator that draws the brows together also pulls '
+    'fear': 'AU04 rises ~0.03 (mean over pixel shifts): the corrugator that draws the brows together also pulls '
             'the outer brow down against AU02'}
 
 

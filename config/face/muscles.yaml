@@ -14,9 +14,9 @@ muscles:
   - {name: frontalis_lateralis, type: linear, aus: [AU02], attachment: {landmark: 67, offset: [-0.6, 3.0, -1.8], depth: 0.6},
      insertion: {landmark: 105, offset: [-0.6, 0.0, -0.2]}, width: 1.4, reach: 0.15, force: 2.4}
   - {name: corrugator_supercilii, type: linear, aus: [AU04], attachment: {landmark: 168, offset: [-0.5, 0.6, -0.6], depth: 0.6},
-     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 6.0}
+     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 9.0}
   - {name: depressor_supercilii, type: linear, aus: [AU04], attachment: {landmark: 6, offset: [-0.7, -1.0, -0.5], depth: 0.5},
-     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 7.2}
+     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 3.0}
   - {name: procerus, type: linear, aus: [AU04, AU09], attachment: {landmark: 197, offset: [-0.35, 0.0, 0.0], depth: 0.5},
      insertion: {landmark: 9, offset: [-0.45, -0.2, 0.0]}, width: 0.8, reach: 0.3, force: 3.0}
   - {name: levator_palpebrae_superioris, type: linear, aus: [AU05], attachment: {landmark: 159, offset: [0.0, 0.8, -3.0], depth: 0.0},
@@ -27,7 +27,7 @@ muscles:
      semi_axes: [1.8, 1.4], ring: [0.2, 0.75], pull: [0.2, 1.0, 0.0], force: 0.6}
   - {name: orbicularis_oculi_pretarsalis, type: sphincter, aus: [AU45], centre: {landmarks: [159, 145], offset: [0.0, -0.06, 0.0]},
      semi_axes: [1.5, 0.75], ring: [0.0, 0.7], pull: [0.0, 1.0, 0.0], force: 2.5}
-  - {name: levator_labii_superioris_alaeque_nasi, type: linear, aus: [AU09], attachment: {landmark: 133, offset: [0.6, -0.3, 0.0], depth: 0.5},
+  - {name: levator_labii_superioris_alaeque_nasi, type: linear, aus: [AU09], attachment: {landmark: 133, offset: [0.9, -0.3, 0.0], depth: 0.5},
      insertion: {landmark: 37, offset: [0.0, 0.3, 0.0]}, width: 1.0, reach: 0.3, force: 6.0}
   - {name: levator_labii_superioris, type: linear, aus: [AU10], attachment: {landmark: 119, offset: [0.2, 0.0, 0.0], depth: 0.6},
      insertion: {landmark: 39, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.25, force: 2.4}

@@ -47,6 +47,7 @@ eyes:
   lid_ellipse: [1.9, 1.15]     # semi-axes (x, y) of the lid region around each eye opening
   lid_offset_y: 0.15           # the lid region is centred a little above the opening
   gap: 0.06                    # lids stay this far outside the eyeball
+  guard_margin_cm: 0.6         # skin nodes within radius + this of an eye centre are kept out of the eyeball
   iris_radius: 0.55
   pupil_radius: 0.22
   behind_margin: 0.12          # eyeball surface this far behind the lid margins

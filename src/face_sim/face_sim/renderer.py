@@ -165,8 +165,9 @@ class FaceRenderer:
         pupil_ang = np.degrees(np.arcsin(min(model.config['eyes']['pupil_radius'] / r, 1)))
         colors = np.where((ang < pupil_ang)[:, None], ecfg['pupil'], np.where((ang < iris_ang)[:, None], ecfg['iris'], ecfg['sclera']))
         shade = self._shade(unit)[:, None]       # eyeballs turn with the head only: lighting baked at rest
-        colors = np.clip(colors * shade, 0, 255)
-        eye_mesh = pyrender.Mesh.from_trimesh(trimesh.Trimesh(pts, faces, vertex_colors=np.c_[colors, np.full(len(colors), 255)], process=False), smooth=True)
+        # uint8: trimesh reads float vertex colours as 0..1 and would clip every shade of 0..255 to white
+        colors = np.clip(colors * shade, 0, 255).astype(np.uint8)
+        eye_mesh = pyrender.Mesh.from_trimesh(trimesh.Trimesh(pts, faces, vertex_colors=np.c_[colors, np.full(len(colors), 255, np.uint8)], process=False), smooth=True)
         for centre in model.eye_centres:
             pose = np.eye(4)
             pose[:3, 3] = centre

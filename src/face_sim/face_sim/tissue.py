@@ -179,9 +179,10 @@ def _volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs)
 
 @numba.njit(cache=True, nogil=True)
 def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radius, eye_node, lid_side, eye_line,
-               n_surface):
-    """Skull non-penetration for every layer and eyeball non-penetration for the lids: a node below its
-    minimum height over the surface under it is lifted back to it along that surface's normal."""
+               sphere_eye, n_surface):
+    """Skull non-penetration for every layer; the lids do not cross their closing line; eyeball
+    non-penetration for the nodes around each eye (`sphere_eye`), each kept outside its own radius
+    (`eye_radius`, layer x node): a node below its minimum height is lifted back to it along the normal."""
     for layer in range(3):
         gap = min_gap[layer]
         for i in range(n_surface):
@@ -194,15 +195,16 @@ def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radiu
                         x[v, d] += (gap - h) * skull_normal[i, d]
             e = eye_node[i]
             if e >= 0:
-                r = eye_radius[e, layer]
-                dx = x[v, 0] - eye_centre[e, 0]
-                dy = x[v, 1] - eye_centre[e, 1]
-                dz = x[v, 2] - eye_centre[e, 2]
                 if lid_side[i] > 0 and x[v, 1] < eye_line[e]:
                     x[v, 1] = eye_line[e]
                 elif lid_side[i] < 0 and x[v, 1] > eye_line[e]:
                     x[v, 1] = eye_line[e]
+            e = sphere_eye[i]
+            if e >= 0:
+                r = eye_radius[layer, i]
+                dx = x[v, 0] - eye_centre[e, 0]
                 dy = x[v, 1] - eye_centre[e, 1]
+                dz = x[v, 2] - eye_centre[e, 2]
                 dist = np.sqrt(dx * dx + dy * dy + dz * dz)
                 if dist < r and dz > -0.5 * r:
                     s = r / max(dist, 1e-9)
@@ -430,13 +432,20 @@ class FaceModel:
         self._build_springs(cfg['springs'])
         self._build_jaw(cfg['jaw'])
         self.muscles = MuscleSet(muscle_config or load_muscle_config(), self.rest[2 * n:], rest_skin, normals)
-        self.eye_constraint_radius = np.zeros((2, 3))
+        # eyeball non-penetration: every node near an eye stays outside the rendered eyeball (plus a gap
+        # that shrinks with depth), or, if it starts closer (the canthi), outside its rest distance
+        self.sphere_eye = np.full(n, -1, dtype=np.int64)
+        self.eye_constraint_radius = np.zeros((3, n))
+        reach = self.eye_radius + float(cfg['eyes']['guard_margin_cm'])
         for e in range(2):
             for layer in range(3):
-                pts = self.rest[layer * n:(layer + 1) * n][self.eye_node == e]
-                dist = np.linalg.norm(pts - self.eye_centres[e], axis=1)
+                dist = np.linalg.norm(self.rest[layer * n:(layer + 1) * n] - self.eye_centres[e], axis=1)
+                if layer == 0:
+                    near = (dist < reach) & (self.rest[:n, 2] > self.eye_centres[e][2] - 0.5 * self.eye_radius)
+                    self.sphere_eye[near] = e
                 wanted = self.eye_radius + self._eye_limits['gap'] * (3 - layer) / 3.0
-                self.eye_constraint_radius[e, layer] = min(wanted, dist.min() - 0.005)
+                own = self.sphere_eye == e
+                self.eye_constraint_radius[layer, own] = np.minimum(wanted, dist[own] - 0.005)
         self._build_lid_closure(cfg['eyes'])
         self.prisms = self.triangles.astype(np.int64)
         self.rest_volume = self._prism_volumes(self.rest)
@@ -710,7 +719,7 @@ class FaceModel:
                 x_new = omega * (x_new - previous) + previous
             self._apply_blink(x_new, activation)
             _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
-                       self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, n)
+                       self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, self.sphere_eye, n)
             # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
             # only the frame's final iterate needs it (the next frame starts from it)
             if project_every or k == iterations - 1:
