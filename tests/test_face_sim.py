@@ -137,6 +137,39 @@ def test_render_and_detect(model):
         FaceRenderer(256, 256, model=model).render(np.zeros((5, 3)))
 
 
+def test_eyes_show_iris_and_pupil(model):
+    """The eyeballs are painted sclera / iris / pupil (a white eyeball reads wider and cannot be tracked)."""
+    from face_perception.extractor import AUExtractor
+    from face_sim.renderer import FaceRenderer
+    model.reset()
+    model.settle(neutral_activation())
+    image = FaceRenderer(256, 256, model=model).render()
+    with AUExtractor(running_mode='image') as extractor:
+        result = extractor.extract(image)
+    assert result.success
+    for iris_centre, eye_corners in ((468, (33, 133)), (473, (263, 362))):
+        x, y = np.round(result.landmarks[iris_centre]).astype(int)
+        iris = image[y - 1:y + 2, x - 1:x + 2].reshape(-1, 3).mean(axis=0)
+        # sclera: between the iris and the inner corner, a third of the way from the corner
+        cx, cy = (np.array(result.landmarks[eye_corners[1]]) * 2 + result.landmarks[iris_centre]) / 3
+        assert iris.max() < 120, iris
+        assert iris.mean() < image[int(round(cy)), int(round(cx))].mean() - 60
+
+
+def test_skin_stays_out_of_the_eyeball(model):
+    """The orbital orbicularis narrows the eye without pushing the skin around it into the rendered eyeball:
+    no node near an eye ends up inside the eyeball by more than 0.06 cm beyond where it was at rest."""
+    rest = [np.linalg.norm(model.rest_skin - c, axis=1) for c in model.eye_centres]
+    for values in ({'orbicularis_oculi_orbitalis': 1.0}, {'orbicularis_oculi_orbitalis': 1.0, 'zygomaticus_major': 1.0},
+                   {'corrugator_supercilii': 1.0, 'depressor_supercilii': 1.0, 'procerus': 1.0}):
+        model.reset()
+        model.settle(activation_from_dict(values))
+        for e, centre in enumerate(model.eye_centres):
+            depth = np.minimum(model.eye_radius, rest[e]) - np.linalg.norm(model.skin - centre, axis=1)
+            near = np.linalg.norm(model.rest_skin - centre, axis=1) < model.eye_radius + 0.6
+            assert depth[near].max() < 0.06, (values, e, depth[near].max())
+
+
 SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU26'],
               'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
               'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}

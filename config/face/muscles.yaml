@@ -27,7 +27,7 @@ muscles:
      semi_axes: [1.8, 1.4], ring: [0.2, 0.75], pull: [0.2, 1.0, 0.0], force: 0.6}
   - {name: orbicularis_oculi_pretarsalis, type: sphincter, aus: [AU45], centre: {landmarks: [159, 145], offset: [0.0, -0.06, 0.0]},
      semi_axes: [1.5, 0.75], ring: [0.0, 0.7], pull: [0.0, 1.0, 0.0], force: 2.5}
-  - {name: levator_labii_superioris_alaeque_nasi, type: linear, aus: [AU09], attachment: {landmark: 133, offset: [0.9, -0.3, 0.0], depth: 0.5},
+  - {name: levator_labii_superioris_alaeque_nasi, type: linear, aus: [AU09], attachment: {landmark: 133, offset: [0.7, -0.3, 0.0], depth: 0.5},
      insertion: {landmark: 37, offset: [0.0, 0.3, 0.0]}, width: 1.0, reach: 0.3, force: 6.0}
   - {name: levator_labii_superioris, type: linear, aus: [AU10], attachment: {landmark: 119, offset: [0.2, 0.0, 0.0], depth: 0.6},
      insertion: {landmark: 39, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.25, force: 2.4}
