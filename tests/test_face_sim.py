@@ -166,7 +166,7 @@ def test_skin_stays_out_of_the_eyeball(model):
         model.settle(activation_from_dict(values))
         for e, centre in enumerate(model.eye_centres):
             depth = np.minimum(model.eye_radius, rest[e]) - np.linalg.norm(model.skin - centre, axis=1)
-            near = np.linalg.norm(model.rest_skin - centre, axis=1) < model.eye_radius + 0.6
+            near = np.linalg.norm(model.rest_skin - centre, axis=1) < model.eye_radius + model.config['eyes']['guard_margin_cm']
             assert depth[near].max() < 0.06, (values, e, depth[near].max())
 
 
