@@ -434,18 +434,18 @@ class FaceModel:
         self.muscles = MuscleSet(muscle_config or load_muscle_config(), self.rest[2 * n:], rest_skin, normals)
         # eyeball non-penetration: every node near an eye stays outside the rendered eyeball (plus a gap
         # that shrinks with depth), or, if it starts closer (the canthi), outside its rest distance
-        self.sphere_eye = np.full(n, -1, dtype=np.int64)
-        self.eye_constraint_radius = np.zeros((3, n))
         reach = self.eye_radius + float(cfg['eyes']['guard_margin_cm'])
-        for e in range(2):
+        self.sphere_eye = np.full(n, -1, dtype=np.int64)
+        for e, centre in enumerate(self.eye_centres):
+            near = np.linalg.norm(rest_skin - centre, axis=1) < reach
+            self.sphere_eye[near & (rest_skin[:, 2] > centre[2] - 0.5 * self.eye_radius)] = e
+        self.eye_constraint_radius = np.zeros((3, n))
+        for e, centre in enumerate(self.eye_centres):
+            own = self.sphere_eye == e
             for layer in range(3):
-                dist = np.linalg.norm(self.rest[layer * n:(layer + 1) * n] - self.eye_centres[e], axis=1)
-                if layer == 0:
-                    near = (dist < reach) & (self.rest[:n, 2] > self.eye_centres[e][2] - 0.5 * self.eye_radius)
-                    self.sphere_eye[near] = e
+                dist = np.linalg.norm(self.rest[layer * n:(layer + 1) * n][own] - centre, axis=1)
                 wanted = self.eye_radius + self._eye_limits['gap'] * (3 - layer) / 3.0
-                own = self.sphere_eye == e
-                self.eye_constraint_radius[layer, own] = np.minimum(wanted, dist[own] - 0.005)
+                self.eye_constraint_radius[layer, own] = np.minimum(wanted, dist - 0.005)
         self._build_lid_closure(cfg['eyes'])
         self.prisms = self.triangles.astype(np.int64)
         self.rest_volume = self._prism_volumes(self.rest)
