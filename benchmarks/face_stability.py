@@ -5,7 +5,8 @@ probability 0.3 at a level drawn from U[0, 1] (as in tests/test_face_sim.py's ra
   frame, checked every 10th frame;
 - stills: `--settles` random vectors, each settled from rest.
 
-For each: the share of checked faces with an inverted element (FaceModel.inverted_elements: a flipped
+With `--sampler`, the draws are the training distribution instead (face_controller's ExpressionSampler,
+the six basic expressions in turn).  For each: the share of checked faces with an inverted element (FaceModel.inverted_elements: a flipped
 epidermis triangle or an inside-out prism), the largest count, the largest displacement from the
 jaw-carried rest shape (cm) and how far the fascia of the surface shown sinks below the skull (cm).
 The failing draws are listed by index, to be replayed with the same --seed.  Prints JSON."""
@@ -44,23 +45,31 @@ def main():
     parser.add_argument('--steps', type=int, default=1500, help='video-mode frames (checked every 10th)')
     parser.add_argument('--settles', type=int, default=100, help='random vectors settled from rest')
     parser.add_argument('--seed', type=int, default=1)
+    parser.add_argument('--sampler', action='store_true', help='draw from the training distribution')
     args = parser.parse_args()
-    from face_sim.muscles import ACTUATOR_NAMES
+    from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
     from face_sim.tissue import FaceModel
     model = FaceModel()
     rng = np.random.default_rng(args.seed)
+    if args.sampler:
+        from face_controller.expressions import EXPRESSIONS, ExpressionSampler
+        sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
+        draw = lambda k: sampler.sample(rng, EXPRESSIONS[k % len(EXPRESSIONS)])[0]
+    else:
+        draw = lambda k: random_activation(rng, len(ACTUATOR_NAMES))
     steps = []
     model.reset()
     for k in range(args.steps):
-        model.step(random_activation(rng, len(ACTUATOR_NAMES)), iterations=2)
+        model.step(draw(k), iterations=2)
         if k % 10 == 0:
             steps.append((k, *measure(model)))
     settles = []
     for k in range(args.settles):
         model.reset()
-        model.settle(random_activation(rng, len(ACTUATOR_NAMES)))
+        model.settle(draw(k))
         settles.append((k, *measure(model)))
-    print(json.dumps({'seed': args.seed, 'video_mode': summarize(steps), 'stills': summarize(settles)}))
+    print(json.dumps({'seed': args.seed, 'draws': 'ExpressionSampler' if args.sampler else 'random',
+                      'video_mode': summarize(steps), 'stills': summarize(settles)}))
 
 
 if __name__ == '__main__':
