@@ -259,6 +259,7 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
     p = np.empty((3, 2))        # per-triangle scratch: rest corners, current corners, corner moves
     q = np.empty((3, 2))
     g = np.empty((3, 2))
+    release_ratio = min(release * min_ratio, 1.0)
     for sweep in range(sweeps):
         changed = 0
         full = full or sweep % FULL_SWEEP_EVERY == 0
@@ -318,7 +319,7 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
             d1u, d1v = g[1, 0] - g[0, 0], g[1, 1] - g[0, 1]
             d2u, d2v = g[2, 0] - g[0, 0], g[2, 1] - g[0, 1]
             # 2 x area along the blend: c0 + c1 s + c2 s^2, s in [0, 1]
-            c0 = e1u * e2v - e1v * e2u - 2.0 * min(release * min_ratio, 1.0) * rest_area[t]
+            c0 = e1u * e2v - e1v * e2u - 2.0 * release_ratio * rest_area[t]
             c1 = e1u * d2v - e1v * d2u + d1u * e2v - d1v * e2u
             c2 = d1u * d2v - d1v * d2u
             s = 1.0
@@ -488,6 +489,7 @@ class FaceModel:
         self.chebyshev_rho = float(cfg['solver']['chebyshev_rho'])
         self.chebyshev_rho_step = float(cfg['solver']['chebyshev_rho_step'])
         self.min_gap_now = self.min_gap * 0.5
+        self.has_skull = self.lid_weight < 0.5      # the lids float over the eyeball, not over bone
         self.shown_min_area_ratio = float(ai['shown_min_area_ratio'])
         self.x = self.rest.copy()
         self.shown = self.rest.copy()
@@ -698,7 +700,6 @@ class FaceModel:
         n = self.n_surface
         x_all = self._x_all
         x_all[self.n_free:] = self.skull
-        has_skull = self.lid_weight < 0.5
         rho = self.chebyshev_rho if rho is None else rho
         previous = self.x
         omega = 1.0
@@ -718,7 +719,7 @@ class FaceModel:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
             self._apply_blink(x_new, activation)
-            _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, has_skull, self.eye_centres,
+            _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, self.sphere_eye, n)
             # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
             # only the frame's final iterate needs it (the next frame starts from it)
@@ -782,7 +783,7 @@ class FaceModel:
 
     def reset(self):
         self.x = self.rest.copy()
-        self.shown = self.rest.copy()
+        np.copyto(self.shown, self.rest)
         self._set_skull(np.r_[np.zeros(N_MUSCLES), 0.0, 0.5, 0.5])
 
     def _check(self, activation):
