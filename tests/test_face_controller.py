@@ -12,25 +12,65 @@ from face_perception.action_units import AU_NAMES
 from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
 
 
-@pytest.fixture(scope='module')
-def sampler():
-    return ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
+def _sampler_with(**shares):
+    from neuroface.paths import load_config
+    config = load_config('face_controller/expressions.yaml')
+    config.update(shares)
+    return ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES, config)
 
 
-def test_samples_follow_the_weight_sets(sampler):
+JAW = [ACTUATOR_NAMES.index(n) for n in ('jaw_rotation', 'jaw_slide', 'jaw_twist')]
+
+
+def test_single_expression_samples_follow_the_weight_sets():
+    sampler = _sampler_with(mixture_share=0.0, random_share=0.0)
     rng = np.random.default_rng(1)
-    jaw = [ACTUATOR_NAMES.index(n) for n in ('jaw_rotation', 'jaw_slide', 'jaw_twist')]
     for expression in EXPRESSIONS:
-        w = sampler.weights[expression]
+        w = np.delete(sampler.weights[expression], JAW)
         for _ in range(50):
             a, s, label = sampler.sample(rng, expression)
             assert label in (expression, 'neutral') and 0.0 <= s <= 1.0
-            muscles = np.delete(a, jaw)
-            assert np.all(muscles[np.delete(w, jaw) == 0] == 0), 'only the weight set\'s muscles may fire'
+            muscles = np.delete(a, JAW)
+            assert np.all(muscles[w == 0] == 0), 'only the weight set\'s muscles may fire'
             assert np.all((a >= 0) & (a <= 1))
-            assert a[jaw[1]] == 0.5 and a[jaw[2]] == 0.5
-            ratio = muscles[np.delete(w, jaw) > 0] / (np.delete(w, jaw)[np.delete(w, jaw) > 0] * max(s, 1e-9))
-            assert np.all((ratio > 1 - sampler.variation - 1e-9) | (muscles[np.delete(w, jaw) > 0] == 1.0))
+            assert a[JAW[1]] == 0.5 and a[JAW[2]] == 0.5
+            ratio = muscles[w > 0] / (w[w > 0] * max(s, 1e-9))
+            assert np.all((ratio > 1 - sampler.variation - 1e-9) | (muscles[w > 0] == 1.0))
+
+
+def test_mixture_samples_blend_two_weight_sets():
+    sampler = _sampler_with(mixture_share=1.0, random_share=0.0, neutral_share=0.0)
+    rng = np.random.default_rng(2)
+    partners = set()
+    for _ in range(60):
+        a, s, label = sampler.sample(rng, 'joy')
+        first, partner = label.split('+')
+        assert first == 'joy' and partner in EXPRESSIONS and partner != 'joy'
+        partners.add(partner)
+        muscles = np.delete(a, JAW)
+        used = (np.delete(sampler.weights['joy'], JAW) > 0) | (np.delete(sampler.weights[partner], JAW) > 0)
+        assert np.all(muscles[~used] == 0), 'only the two weight sets\' muscles may fire'
+        assert np.all((a >= 0) & (a <= 1)) and 0.0 <= s <= 1.0 and a[JAW[1]] == 0.5
+    assert partners == set(EXPRESSIONS) - {'joy'}
+
+
+def test_random_samples_activate_pairs_symmetrically():
+    sampler = _sampler_with(random_share=1.0, neutral_share=0.0, random_pair_probability=0.3)
+    rng = np.random.default_rng(3)
+    left = [i for i, n in enumerate(ACTUATOR_NAMES) if n.endswith('_L')]
+    right = [ACTUATOR_NAMES.index(ACTUATOR_NAMES[i][:-2] + '_R') for i in left]
+    on = []
+    for _ in range(100):
+        a, s, label = sampler.sample(rng, 'anger')
+        assert label == 'random' and s == pytest.approx(np.delete(a, JAW).max())
+        np.testing.assert_array_equal(a[left], a[right])
+        on.append(np.mean(a[left] > 0))
+    assert 0.2 < np.mean(on) < 0.4, f'share of pairs on {np.mean(on):.2f}, expected about 0.3'
+
+
+def test_sampler_rejects_share_out_of_range():
+    with pytest.raises(ValueError, match='mixture_share'):
+        _sampler_with(mixture_share=1.5)
 
 
 def test_sampler_rejects_unknown_muscle():
@@ -86,6 +126,31 @@ def test_training_learns_and_saves_reproducibly(tmp_path):
     np.testing.assert_allclose(twin.forward(x), network.forward(x), atol=1e-6)  # same seed, same weights
     plot_convergence(history, tmp_path / 'c.png')
     assert (tmp_path / 'c.png').stat().st_size > 1000
+
+
+def _max_squared_aus(activations):
+    """A forward map that the activations alone cannot invert: AU j = 5 max(a_2j, a_2j+1)^2."""
+    pairs = activations[:, :2 * len(AU_NAMES)].reshape(len(activations), len(AU_NAMES), 2)
+    return 5.0 * pairs.max(axis=2) ** 2
+
+
+def test_reproduction_loss_makes_outputs_reproduce_the_input_aus():
+    from face_controller.training import train
+    rng = np.random.default_rng(0)
+    activations = rng.uniform(0, 1, (600, len(ACTUATOR_NAMES)))
+    data = {'aus': _max_squared_aus(activations), 'activations': activations, 'intensity': rng.uniform(0, 1, 600),
+            'success': np.ones(600, bool), 'index': np.arange(600)}
+    wanted = _max_squared_aus(np.random.default_rng(5).uniform(0, 1, (200, len(ACTUATOR_NAMES))))
+    errors = {}
+    for weight in (0.0, 3.0):
+        config = {'hidden_layers': [64, 64], 'learning_rate': 0.01, 'batch_size': 32, 'epochs': 15,
+                  'validation_share': 0.1, 'seed': 0, 'reproduction_weight': weight, 'forward_hidden_layers': [64, 64]}
+        network, history = train(data, ACTUATOR_NAMES, AU_NAMES, config, progress=False)
+        assert bool(history['validation_reproduction_mse']) == (weight > 0)
+        out = network.activations(network.normalize(wanted))
+        errors[weight] = float(np.mean((_max_squared_aus(out) - wanted) ** 2))
+    # the activation loss alone averages the ambiguous pairs and undershoots the AUs (measured 1.54 vs 0.74)
+    assert errors[3.0] < 0.7 * errors[0.0], errors
 
 
 def test_missing_weights_name_the_file(tmp_path):

@@ -110,3 +110,12 @@ def test_online_normalizer_warms_up_then_scales():
     assert outputs[3][0] == pytest.approx(2.5)                     # then rescaled over [1, 3]
     with pytest.raises(ValueError, match='NaN'):
         normalizer(np.array([np.nan, 1.0]))
+
+
+def test_online_normalizer_warms_up_on_a_given_range():
+    normalizer = OnlineAUNormalizer(n_aus=2, warmup_frames=2, decay=0.0, warmup_range=([0.5, 0.0], [1.5, 5.0]))
+    outputs = [normalizer(np.array([v, 1.0])) for v in (1.0, 3.0, 2.0)]
+    assert outputs[0][0] == pytest.approx(2.5) and outputs[1][0] == 5.0  # warm-up: scaled by [0.5, 1.5]
+    assert outputs[2][0] == pytest.approx(2.5)                           # then by the running [1, 3]
+    with pytest.raises(ValueError, match='warmup_range'):
+        OnlineAUNormalizer(n_aus=2, warmup_range=([0.0], [1.0]))

@@ -8,6 +8,14 @@ variation: 0.15
 # range, which the per-AU normalization maps to 0: without it the lowest AU values of the set are
 # whatever the weakest expression happened to give.
 neutral_share: 0.05
+# Real faces mix expressions (crying while laughing: AU04 + AU06 + AU12 + AU25), which a set of
+# single expressions never shows the network; within one expression every muscle scales with the
+# same s, so the network cannot tell them apart. A mixture_share of the non-neutral samples blend
+# in a second expression (uniform over the other five) with its own s2 ~ U[0, 1]: a_i = max of the
+# two (a muscle both use takes the stronger), intensity = max(s, s2), label "first+second".
+mixture_share: 0.5
+random_share: 0.3
+random_pair_probability: 0.3
 expressions:
   joy:
     zygomaticus_major: 1.0

@@ -11,8 +11,9 @@ class ExpressionController:
     """update(aus or None, time_s) -> activation vector in network.actuator_names order, in [0, 1].
 
     With `normalize`, AUs are rescaled by a running per-AU range (the live counterpart of the
-    thesis's per-video normalization). A frame with success=0 (aus=None) keeps the last good
-    activations for `hold_time` seconds, then blends linearly to neutral over `relax_time`.
+    thesis's per-video normalization); during its warm-up, by the network's training range. A frame
+    with success=0 (aus=None) keeps the last good activations for `hold_time` seconds, then blends
+    linearly to neutral over `relax_time`.
     """
 
     def __init__(self, network=None, normalize=True, warmup_frames=30, hold_time=0.5, relax_time=0.5):
@@ -22,7 +23,10 @@ class ExpressionController:
         self.network = network or ExpressionNetwork.load(default_weights_path())
         self.names = self.network.actuator_names
         self.neutral = neutral_activation()
-        self.normalizer = OnlineAUNormalizer(len(self.network.au_names), warmup_frames) if normalize else None
+        # while the running range warms up, the training set's range scales the AUs
+        self.normalizer = (OnlineAUNormalizer(len(self.network.au_names), warmup_frames,
+                                              warmup_range=(self.network.au_low, self.network.au_high))
+                           if normalize else None)
         self.hold_time, self.relax_time = hold_time, relax_time
         self.last_good = self.neutral.copy()
         self.last_good_time = None

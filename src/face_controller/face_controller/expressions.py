@@ -16,6 +16,17 @@ class ExpressionSampler:
         self.index = {name: i for i, name in enumerate(self.actuator_names)}
         self.variation = float(self.config['variation'])
         self.neutral_share = float(self.config.get('neutral_share', 0.0))
+        self.mixture_share = float(self.config.get('mixture_share', 0.0))
+        self.random_share = float(self.config.get('random_share', 0.0))
+        self.random_pair_probability = float(self.config.get('random_pair_probability', 0.3))
+        self.pairs = {}
+        for name in muscle_names:
+            self.pairs.setdefault(name.rsplit('_', 1)[0], []).append(self.index[name])
+        for name, share in (('neutral_share', self.neutral_share), ('mixture_share', self.mixture_share),
+                            ('random_share', self.random_share),
+                            ('random_pair_probability', self.random_pair_probability)):
+            if not 0.0 <= share <= 1.0:
+                raise ValueError(f'face_controller/expressions.yaml: {name} {share} not in [0, 1]')
         self.weights = {}
         for expression in EXPRESSIONS:
             if expression not in self.config['expressions']:
@@ -36,14 +47,38 @@ class ExpressionSampler:
         return EXPRESSIONS[(sample_index // block) % len(EXPRESSIONS)]
 
     def sample(self, rng, expression):
-        """(activation vector, intensity s, label); a neutral_share of draws are near-neutral."""
+        """(activation vector, intensity s, label); a neutral_share of draws are near-neutral, and a
+        mixture_share of the others blend in a second expression with its own intensity."""
         neutral = rng.random() < self.neutral_share
-        w = self.weights[expression].copy()
-        nonzero = w > 0
-        w[nonzero] = np.clip(w[nonzero] * (1.0 + rng.uniform(-self.variation, self.variation, nonzero.sum())), 0, 1)
+        weights = self._varied_weights(rng, expression)
         s = rng.uniform(0.0, 0.1) if neutral else rng.uniform(0.0, 1.0)
-        activation = w * s
+        activation = weights * s
+        label = NEUTRAL if neutral else expression
+        if not neutral and self.random_share > 0 and rng.random() < self.random_share:
+            activation = self._random_pairs(rng)
+            s, label = float(activation.max()), 'random'
+        elif not neutral and self.mixture_share > 0 and rng.random() < self.mixture_share:
+            others = [e for e in EXPRESSIONS if e != expression]
+            partner = others[rng.integers(len(others))]
+            s_partner = rng.uniform(0.0, 1.0)
+            # a muscle both expressions use takes the stronger of the two
+            activation = np.maximum(activation, self._varied_weights(rng, partner) * s_partner)
+            s, label = max(s, s_partner), f'{expression}+{partner}'
         activation[self.index['jaw_rotation']] = rng.uniform(0.0, 0.1) if neutral else rng.uniform(0.0, 1.0)
         activation[self.index['jaw_slide']] = 0.5
         activation[self.index['jaw_twist']] = 0.5
-        return activation, s, (NEUTRAL if neutral else expression)
+        return activation, s, label
+
+    def _random_pairs(self, rng):
+        """Each muscle pair on with random_pair_probability, both sides at one level ~ U[0, 1]."""
+        activation = np.zeros(len(self.actuator_names))
+        for indices in self.pairs.values():
+            if rng.random() < self.random_pair_probability:
+                activation[indices] = rng.uniform(0.0, 1.0)
+        return activation
+
+    def _varied_weights(self, rng, expression):
+        w = self.weights[expression].copy()
+        nonzero = w > 0
+        w[nonzero] = np.clip(w[nonzero] * (1.0 + rng.uniform(-self.variation, self.variation, nonzero.sum())), 0, 1)
+        return w

@@ -8,6 +8,8 @@ def add_arguments(parser):
     parser.add_argument('--plot', default=None, help='convergence plot PNG (default: next to the weights)')
     parser.add_argument('--epochs', type=int, default=None, help='override config/face_controller/network.yaml')
     parser.add_argument('--seed', type=int, default=None)
+    parser.add_argument('--reproduction-weight', type=float, default=None,
+                        help='weight of the AU-reproduction loss through the forward model (0: activations only)')
 
 
 def run(args):
@@ -24,6 +26,8 @@ def run(args):
         config['epochs'] = args.epochs
     if args.seed is not None:
         config['seed'] = args.seed
+    if args.reproduction_weight is not None:
+        config['reproduction_weight'] = args.reproduction_weight
     network, history = train(data, meta['actuator_names'], meta['au_names'], config, progress=sys.stderr.isatty())
     network.metadata['dataset'] = {'path': str(args.dataset), 'samples': int(len(data['index'])),
                                    'not_detected': int((~data['success']).sum()), 'seed': meta['seed']}

@@ -1,4 +1,7 @@
-"""Train the FACS -> muscle network on a generated data set (thesis ch. 4): MSE, Adam, batch 32, CPU."""
+"""Train the FACS -> muscle network on a generated data set (thesis ch. 4): MSE, Adam, batch 32, CPU.
+
+Beyond the thesis, an optional second loss term (config reproduction_weight) asks that the
+network's activations reproduce the input AUs through a forward model fitted to the same data."""
 import time
 
 import numpy as np
@@ -18,7 +21,6 @@ def training_arrays(data):
 
 def train(data, actuator_names, au_names, config=None, progress=True, threads=1):
     import torch
-    from tqdm import tqdm
     config = config if config is not None else load_config('face_controller/network.yaml')
     torch.set_num_threads(threads)
     seed = int(config['seed'])
@@ -36,45 +38,85 @@ def train(data, actuator_names, au_names, config=None, progress=True, threads=1)
     x_tr, y_tr = torch.tensor(inputs[tr], dtype=torch.float32), torch.tensor(targets[tr], dtype=torch.float32)
     x_val, y_val = torch.tensor(inputs[val], dtype=torch.float32), torch.tensor(targets[val], dtype=torch.float32)
 
-    sizes = [inputs.shape[1]] + list(config['hidden_layers']) + [targets.shape[1]]
+    n_act = targets.shape[1] - 1  # the last target is the auxiliary intensity
+    batch = int(config['batch_size'])
+    epochs = int(config['epochs'])
+    generator = torch.Generator().manual_seed(seed)
+    loss_fn = torch.nn.MSELoss()
+    start = time.perf_counter()
+
+    # Stage 1 (only with a reproduction weight): a forward model activations -> AUs of the render,
+    # the differentiable stand-in for simulate + render + extract.
+    weight = float(config.get('reproduction_weight', 0.0))
+    forward = None
+    if weight > 0:
+        forward = _mlp(torch, [n_act] + list(config['forward_hidden_layers']) + [inputs.shape[1]])
+        _fit(torch, forward, lambda model, idx: loss_fn(model(y_tr[idx, :n_act]), x_tr[idx]),
+             len(x_tr), epochs, float(config['learning_rate']), batch, generator, 'forward model', progress)
+        forward.eval()
+        for p in forward.parameters():
+            p.requires_grad_(False)
+
+    def loss_of(model, x, y):
+        out = model(x)
+        loss = loss_fn(out, y)
+        if forward is not None:
+            loss = loss + weight * loss_fn(forward(out[:, :n_act].clamp(0.0, 1.0)), x)
+        return loss
+
+    model = _mlp(torch, [inputs.shape[1]] + list(config['hidden_layers']) + [targets.shape[1]])
+    history = {'epoch': [], 'train_mse': [], 'validation_mse': [], 'validation_reproduction_mse': []}
+
+    def after_epoch(epoch, train_loss):
+        with torch.no_grad():
+            out = model(x_val)
+            history['epoch'].append(epoch + 1)
+            history['train_mse'].append(train_loss)
+            history['validation_mse'].append(loss_fn(out, y_val).item())
+            if forward is not None:
+                history['validation_reproduction_mse'].append(
+                    loss_fn(forward(out[:, :n_act].clamp(0.0, 1.0)), x_val).item())
+    _fit(torch, model, lambda m, idx: loss_of(m, x_tr[idx], y_tr[idx]), len(x_tr), epochs,
+         float(config['learning_rate']), batch, generator, 'train', progress, after_epoch)
+    seconds = time.perf_counter() - start
+    linear = [m for m in model if isinstance(m, torch.nn.Linear)]
+    layers = [(m.weight.detach().numpy().astype(np.float64), m.bias.detach().numpy().astype(np.float64))
+              for m in linear]
+    metadata = {'seed': seed, 'train_samples': int(len(tr)), 'validation_samples': int(len(val)),
+                'final_train_mse': history['train_mse'][-1], 'final_validation_mse': history['validation_mse'][-1],
+                'final_validation_reproduction_mse': (history['validation_reproduction_mse'] or [None])[-1],
+                'train_seconds': round(seconds, 2), 'config': config}
+    network = ExpressionNetwork(layers, au_low, au_high, list(actuator_names) + [AUXILIARY], au_names, metadata)
+    return network, history
+
+
+def _mlp(torch, sizes):
     modules = []
     for i in range(len(sizes) - 1):
         modules.append(torch.nn.Linear(sizes[i], sizes[i + 1]))
         if i < len(sizes) - 2:
             modules.append(torch.nn.ReLU())
-    model = torch.nn.Sequential(*modules)
-    optimizer = torch.optim.Adam(model.parameters(), lr=float(config['learning_rate']))
-    loss_fn = torch.nn.MSELoss()
-    batch = int(config['batch_size'])
-    history = {'epoch': [], 'train_mse': [], 'validation_mse': []}
-    start = time.perf_counter()
-    generator = torch.Generator().manual_seed(seed)
-    for epoch in tqdm(range(int(config['epochs'])), desc='train', unit='epoch', disable=not progress):
+    return torch.nn.Sequential(*modules)
+
+
+def _fit(torch, model, batch_loss, count, epochs, learning_rate, batch, generator, desc, progress, after_epoch=None):
+    """Adam over shuffled mini-batches; batch_loss(model, indices) -> loss tensor."""
+    from tqdm import tqdm
+    optimizer = torch.optim.Adam([p for p in model.parameters() if p.requires_grad], lr=learning_rate)
+    for epoch in tqdm(range(epochs), desc=desc, unit='epoch', disable=not progress):
         model.train()
-        permutation = torch.randperm(len(x_tr), generator=generator)
+        permutation = torch.randperm(count, generator=generator)
         total = 0.0
-        for i in range(0, len(x_tr), batch):
+        for i in range(0, count, batch):
             idx = permutation[i:i + batch]
             optimizer.zero_grad()
-            loss = loss_fn(model(x_tr[idx]), y_tr[idx])
+            loss = batch_loss(model, idx)
             loss.backward()
             optimizer.step()
             total += loss.item() * len(idx)
         model.eval()
-        with torch.no_grad():
-            val_loss = loss_fn(model(x_val), y_val).item()
-        history['epoch'].append(epoch + 1)
-        history['train_mse'].append(total / len(x_tr))
-        history['validation_mse'].append(val_loss)
-    seconds = time.perf_counter() - start
-    linear = [m for m in modules if isinstance(m, torch.nn.Linear)]
-    layers = [(m.weight.detach().numpy().astype(np.float64), m.bias.detach().numpy().astype(np.float64))
-              for m in linear]
-    metadata = {'seed': seed, 'train_samples': int(len(tr)), 'validation_samples': int(len(val)),
-                'final_train_mse': history['train_mse'][-1], 'final_validation_mse': history['validation_mse'][-1],
-                'train_seconds': round(seconds, 2), 'config': config}
-    network = ExpressionNetwork(layers, au_low, au_high, list(actuator_names) + [AUXILIARY], au_names, metadata)
-    return network, history
+        if after_epoch is not None:
+            after_epoch(epoch, total / count)
 
 
 def plot_convergence(history, path):
@@ -83,10 +125,15 @@ def plot_convergence(history, path):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(history['epoch'], history['train_mse'], label='training')
-    ax.plot(history['epoch'], history['validation_mse'], label='validation')
+    reproduction = bool(history.get('validation_reproduction_mse'))
+    ax.plot(history['epoch'], history['train_mse'],
+            label='training loss (activations + weighted reproduction)' if reproduction else 'training')
+    ax.plot(history['epoch'], history['validation_mse'], label='validation (activations)')
+    if reproduction:
+        ax.plot(history['epoch'], history['validation_reproduction_mse'],
+                label='validation AU reproduction (forward model, AUs / 5)')
     ax.set_xlabel('epoch')
-    ax.set_ylabel('MSE (activations)')
+    ax.set_ylabel('MSE')
     ax.set_yscale('log')
     ax.set_title('FACS -> muscle network convergence')
     ax.legend()

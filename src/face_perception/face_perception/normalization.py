@@ -36,13 +36,19 @@ def normalize_set(values, low_percentile=0.0, high_percentile=100.0, min_range=0
 class OnlineAUNormalizer:
     """Running per-AU min/max for live streams.
 
-    Warm-up: for the first `warmup_frames` frames raw intensities pass through unchanged while
-    the range is gathered (the range of a few frames is not yet informative). After that each
+    Warm-up: for the first `warmup_frames` frames the range is gathered (the range of a few frames
+    is not yet informative) and the values are scaled by `warmup_range` (low, high) where given,
+    e.g. the network's training range, else passed through raw (clipped to 0-5). After that each
     AU's range expands instantly to new extremes and contracts slowly (`decay` per frame towards
     the current value), so one outlier does not freeze the scale for the rest of the stream.
     """
 
-    def __init__(self, n_aus=17, warmup_frames=30, decay=0.001, min_range=0.25):
+    def __init__(self, n_aus=17, warmup_frames=30, decay=0.001, min_range=0.25, warmup_range=None):
+        if warmup_range is not None:
+            warmup_range = tuple(np.asarray(bound, dtype=np.float64) for bound in warmup_range)
+            if len(warmup_range) != 2 or any(bound.shape != (n_aus,) for bound in warmup_range):
+                raise ValueError(f'warmup_range must be (low, high), each of {n_aus} values')
+        self.warmup_range = warmup_range
         if warmup_frames < 0:
             raise ValueError(f'warmup_frames must be >= 0, got {warmup_frames}')
         if not 0.0 <= decay < 1.0:
@@ -72,5 +78,7 @@ class OnlineAUNormalizer:
         self.high = np.maximum(self.high, values)
         self.frames += 1
         if self.frames <= self.warmup_frames:
+            if self.warmup_range is not None:
+                return apply_range(values, *self.warmup_range, self.min_range)
             return np.clip(values, 0.0, 5.0)
         return apply_range(values, self.low, self.high, self.min_range)
