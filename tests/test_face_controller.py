@@ -151,6 +151,8 @@ def test_reproduction_loss_makes_outputs_reproduce_the_input_aus():
         errors[weight] = float(np.mean((_max_squared_aus(out) - wanted) ** 2))
     # the activation loss alone averages the ambiguous pairs and undershoots the AUs (measured 1.54 vs 0.74)
     assert errors[3.0] < 0.7 * errors[0.0], errors
+    with pytest.raises(ValueError, match='reproduction_weight'):
+        train(data, ACTUATOR_NAMES, AU_NAMES, dict(config, reproduction_weight=-1.0), progress=False)
 
 
 def test_missing_weights_name_the_file(tmp_path):

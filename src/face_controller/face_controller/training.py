@@ -45,17 +45,13 @@ def train(data, actuator_names, au_names, config=None, progress=True, threads=1)
     loss_fn = torch.nn.MSELoss()
     start = time.perf_counter()
 
-    # Stage 1 (only with a reproduction weight): a forward model activations -> AUs of the render,
-    # the differentiable stand-in for simulate + render + extract.
     weight = float(config.get('reproduction_weight', 0.0))
+    if not np.isfinite(weight) or weight < 0:
+        raise ValueError(f'reproduction_weight (face_controller/network.yaml or --reproduction-weight) must be a '
+                         f'finite number >= 0, got {weight}')
     forward = None
     if weight > 0:
-        forward = _mlp(torch, [n_act] + list(config['forward_hidden_layers']) + [inputs.shape[1]])
-        _fit(torch, forward, lambda model, idx: loss_fn(model(y_tr[idx, :n_act]), x_tr[idx]),
-             len(x_tr), epochs, float(config['learning_rate']), batch, generator, 'forward model', progress)
-        forward.eval()
-        for p in forward.parameters():
-            p.requires_grad_(False)
+        forward = _fit_forward_model(torch, y_tr[:, :n_act], x_tr, config, generator, progress)
 
     def loss_of(model, x, y):
         out = model(x)
@@ -88,6 +84,19 @@ def train(data, actuator_names, au_names, config=None, progress=True, threads=1)
                 'train_seconds': round(seconds, 2), 'config': config}
     network = ExpressionNetwork(layers, au_low, au_high, list(actuator_names) + [AUXILIARY], au_names, metadata)
     return network, history
+
+
+def _fit_forward_model(torch, activations, normalized_aus, config, generator, progress):
+    """Activations -> normalized AUs of the render: the differentiable stand-in for simulate +
+    render + extract that the reproduction loss differentiates through. Returned frozen."""
+    loss_fn = torch.nn.MSELoss()
+    forward = _mlp(torch, [activations.shape[1]] + list(config['forward_hidden_layers']) + [normalized_aus.shape[1]])
+    _fit(torch, forward, lambda model, idx: loss_fn(model(activations[idx]), normalized_aus[idx]), len(activations),
+         int(config['epochs']), float(config['learning_rate']), int(config['batch_size']), generator, 'forward model',
+         progress)
+    for p in forward.parameters():
+        p.requires_grad_(False)
+    return forward
 
 
 def _mlp(torch, sizes):
