@@ -1,4 +1,5 @@
-"""Sampling muscle + jaw activations for the six basic expressions (thesis ch. 4 training data)."""
+"""Sampling muscle + jaw activations for the training data: the six basic expressions (thesis ch. 4),
+blends of two of them, and random symmetric muscle pairs (config face_controller/expressions.yaml)."""
 import numpy as np
 
 from neuroface.paths import load_config
@@ -33,13 +34,12 @@ class ExpressionSampler:
                 raise ValueError(f'face_controller/expressions.yaml: no weight set for {expression}')
             w = np.zeros(len(self.actuator_names))
             for pair, weight in self.config['expressions'][expression].items():
-                sides = [m for m in muscle_names if m.rsplit('_', 1)[0] == pair]
+                sides = self.pairs.get(pair)
                 if not sides:
                     raise ValueError(f'face_controller/expressions.yaml: {expression}: unknown muscle pair {pair!r}')
                 if not 0.0 <= weight <= 1.0:
                     raise ValueError(f'face_controller/expressions.yaml: {expression}.{pair}: weight {weight} not in [0, 1]')
-                for name in sides:
-                    w[self.index[name]] = weight
+                w[sides] = weight
             self.weights[expression] = w
 
     def label_of(self, sample_index, block):
@@ -47,8 +47,9 @@ class ExpressionSampler:
         return EXPRESSIONS[(sample_index // block) % len(EXPRESSIONS)]
 
     def sample(self, rng, expression):
-        """(activation vector, intensity s, label); a neutral_share of draws are near-neutral, and a
-        mixture_share of the others blend in a second expression with its own intensity."""
+        """(activation vector, intensity s, label). A neutral_share of draws are near-neutral; of the
+        others, a random_share are random pairs (label 'random', s = the largest activation), and a
+        mixture_share of the rest blend in a second expression with its own intensity."""
         neutral = rng.random() < self.neutral_share
         weights = self._varied_weights(rng, expression)
         s = rng.uniform(0.0, 0.1) if neutral else rng.uniform(0.0, 1.0)
