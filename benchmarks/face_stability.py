@@ -5,8 +5,8 @@ probability 0.3 at a level drawn from U[0, 1] (as in tests/test_face_sim.py's ra
   frame, checked every 10th frame;
 - stills: `--settles` random vectors, each settled from rest.
 
-With `--sampler`, the draws are the training distribution instead (face_controller's ExpressionSampler,
-the six basic expressions in turn).  For each: the share of checked faces with an inverted element (FaceModel.inverted_elements: a flipped
+With `--sampler`, the draws are the training distribution instead (face_controller's ExpressionSampler:
+the six basic expressions in turn, blends of two and random symmetric pairs).  For each: the share of checked faces with an inverted element (FaceModel.inverted_elements: a flipped
 epidermis triangle or an inside-out prism), the largest count, the largest displacement from the
 jaw-carried rest shape (cm) and how far the fascia of the surface shown sinks below the skull (cm).
 The failing draws are listed by index, to be replayed with the same --seed.  Prints JSON."""
