@@ -101,6 +101,27 @@ def test_generation_resumes_without_duplicates(tmp_path):
         generate(folder, count=6, seed=4, workers=1, width=192, height=192, progress=False, chunk=3)
 
 
+def test_generation_refuses_to_resume_under_other_config(tmp_path, monkeypatch):
+    import shutil
+    from face_controller.dataset import generate
+    from neuroface.paths import config_dir
+    folder = tmp_path / 'ds'
+    generate(folder, count=6, seed=3, workers=1, width=192, height=192, progress=False, chunk=3)
+    (folder / 'chunks' / 'chunk_00001.npz').unlink()           # as if interrupted
+    changed = tmp_path / 'config'
+    shutil.copytree(config_dir(), changed)
+    sampler = changed / 'face_controller' / 'expressions.yaml'
+    sampler.write_text(sampler.read_text().replace('mixture_share: 0.5', 'mixture_share: 0.4'))
+    monkeypatch.setenv('NEUROFACE_CONFIG', str(changed))
+    with pytest.raises(ValueError, match='face_controller/expressions.yaml'):
+        generate(folder, count=6, seed=3, workers=1, width=192, height=192, progress=False, chunk=3)
+    meta = json.loads((folder / 'metadata.json').read_text())
+    del meta['config_sha256']                                  # a data set from before the digests
+    (folder / 'metadata.json').write_text(json.dumps(meta))
+    with pytest.raises(ValueError, match='does not record the config'):
+        generate(folder, count=6, seed=3, workers=1, width=192, height=192, progress=False, chunk=3)
+
+
 def _synthetic_data(n=400, seed=0):
     rng = np.random.default_rng(seed)
     activations = rng.uniform(0, 1, (n, len(ACTUATOR_NAMES)))

@@ -1,7 +1,8 @@
 """Self-generated training data: sample activations -> simulate -> render -> extract AUs -> store.
 
 Format (a folder):
-  metadata.json          seed, count, chunk size, versions, actuator and AU names, neutral AUs
+  metadata.json          seed, count, chunk size, versions, actuator and AU names, neutral AUs,
+                         sha256 of the config files the samples depend on (SAMPLE_CONFIG)
   chunks/chunk_NNNNN.npz one file per CHUNK samples, one expression per chunk in turn (so any
                          prefix is balanced), written atomically (temp file + rename):
       index (n,) int       global sample index; sample i always uses rng([seed, i])
@@ -11,7 +12,8 @@ Format (a folder):
       aus (n, 17)          AU intensities (0-5) extracted from the render; 0 where success is 0
       pose (n, 3)          extracted head pose (rad)
       success (n,) bool    a face was detected in the render
-Resuming skips complete chunks, so an interrupted run neither duplicates nor corrupts samples.
+Resuming skips complete chunks, so an interrupted run neither duplicates nor corrupts samples; it
+is refused when the settings or any of those config files differ from the ones recorded.
 """
 import json
 import multiprocessing
@@ -21,6 +23,10 @@ from pathlib import Path
 import numpy as np
 
 CHUNK = 50
+# The config files a sample depends on: the face, its renderer, the sampler and the settle budget.
+# Their sha256 go into metadata.json; a resume with any of them changed would mix two data sets.
+SAMPLE_CONFIG = ('face/muscles.yaml', 'face/tissue.yaml', 'face/render.yaml', 'face/expressions.yaml',
+                 'face_controller/expressions.yaml', 'face_controller/generation.yaml')
 
 
 def _chunk_path(folder, chunk):
@@ -68,6 +74,29 @@ class _Worker:
         return chunk, stop - start, int(np.sum(rows['success']))
 
 
+def _config_digests():
+    import hashlib
+    from neuroface.paths import config_file
+    return {name: hashlib.sha256(config_file(name).read_bytes()).hexdigest() for name in SAMPLE_CONFIG}
+
+
+def _check_resumable(folder, old, metadata):
+    for key in ('seed', 'count', 'chunk', 'width', 'height'):
+        if old.get(key) != metadata[key]:
+            raise ValueError(f'{folder} holds a data set with {key}={old.get(key)}, asked for {metadata[key]}; '
+                             'use another folder or the same settings to resume')
+    if not any(_chunk_path(folder, c).is_file() for c in range(int(np.ceil(metadata['count'] / metadata['chunk'])))):
+        return  # nothing generated yet: nothing to mix with
+    recorded = old.get('config_sha256')
+    if recorded is None:
+        raise ValueError(f'{folder}: its metadata.json does not record the config its samples were made with '
+                         '(made before session 5); use another folder')
+    changed = sorted(name for name in SAMPLE_CONFIG if recorded.get(name) != metadata['config_sha256'][name])
+    if changed:
+        raise ValueError(f'{folder} was generated with other config/{", config/".join(changed)}; resuming would '
+                         'mix two data sets: use another folder or restore those files')
+
+
 def _versions():
     import importlib.metadata as md
     versions = {'python': platform.python_version()}
@@ -87,13 +116,9 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     (folder / 'chunks').mkdir(parents=True, exist_ok=True)
     meta_path = folder / 'metadata.json'
     metadata = {'seed': seed, 'count': count, 'chunk': chunk, 'width': width, 'height': height,
-                'expression_block': chunk, 'format': 'neuroface-dataset-1'}
+                'expression_block': chunk, 'format': 'neuroface-dataset-1', 'config_sha256': _config_digests()}
     if meta_path.is_file():
-        old = json.loads(meta_path.read_text())
-        for key in ('seed', 'count', 'chunk', 'width', 'height'):
-            if old.get(key) != metadata[key]:
-                raise ValueError(f'{folder} holds a data set with {key}={old.get(key)}, asked for {metadata[key]}; '
-                                 'use another folder or the same settings to resume')
+        _check_resumable(folder, json.loads(meta_path.read_text()), metadata)
     chunks = range(int(np.ceil(count / chunk)))
     todo = [c for c in chunks if not _chunk_path(folder, c).is_file()]
     from face_controller.face_pipeline import FacePipeline
