@@ -6,7 +6,7 @@ Format (a folder):
   chunks/chunk_NNNNN.npz one file per CHUNK samples, one expression per chunk in turn (so any
                          prefix is balanced), written atomically (temp file + rename):
       index (n,) int       global sample index; sample i always uses rng([seed, i])
-      label (n,) str       expression (or 'neutral')
+      label (n,) str       expression, 'first+second' for a blend, 'random' or 'neutral'
       intensity (n,)       the sample's s
       activations (n, 55)  52 muscles + jaw_rotation, jaw_slide, jaw_twist (ACTUATOR_NAMES order)
       aus (n, 17)          AU intensities (0-5) extracted from the render; 0 where success is 0
@@ -23,9 +23,10 @@ from pathlib import Path
 import numpy as np
 
 CHUNK = 50
-# The config files a sample depends on: the face, its renderer, the sampler and the settle budget.
-# Their sha256 go into metadata.json; a resume with any of them changed would mix two data sets.
-SAMPLE_CONFIG = ('face/muscles.yaml', 'face/tissue.yaml', 'face/render.yaml', 'face/expressions.yaml',
+# The config files a sample depends on: the face, its renderer, the AU read-out, the sampler and the
+# settle budget. Their sha256 go into metadata.json; a resume with any of them changed would mix two
+# data sets.
+SAMPLE_CONFIG = ('face/muscles.yaml', 'face/tissue.yaml', 'face/render.yaml', 'perception/au_mapping.yaml',
                  'face_controller/expressions.yaml', 'face_controller/generation.yaml')
 
 
