@@ -37,4 +37,5 @@ def run(args):
     plot_convergence(history, plot)
     print(json.dumps({'weights': str(args.output), 'plot': str(plot),
                       **{k: network.metadata[k] for k in ('train_samples', 'validation_samples', 'final_train_mse',
-                                                           'final_validation_mse', 'train_seconds')}}))
+                                                           'final_validation_mse', 'final_validation_reproduction_mse',
+                                                           'train_seconds')}}))
