@@ -97,6 +97,8 @@ def test_generation_resumes_without_duplicates(tmp_path):
     meta = json.loads((folder / 'metadata.json').read_text())
     assert meta['summary']['samples'] == 6 and meta['actuator_names'] == list(ACTUATOR_NAMES)
     assert meta['summary']['detected'] + meta['summary']['not_detected'] == 6
+    assert after['inverted'].dtype.kind == 'i' and np.all(after['inverted'] >= 0)
+    assert meta['summary']['folded'] == int((after['inverted'] > 0).sum())
     with pytest.raises(ValueError, match='seed'):
         generate(folder, count=6, seed=4, workers=1, width=192, height=192, progress=False, chunk=3)
 

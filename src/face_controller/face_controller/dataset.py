@@ -12,6 +12,8 @@ Format (a folder):
       aus (n, 17)          AU intensities (0-5) extracted from the render; 0 where success is 0
       pose (n, 3)          extracted head pose (rad)
       success (n,) bool    a face was detected in the render
+      inverted (n,) int    inverted elements of the settled face (FaceModel.inverted_elements);
+                           training keeps these samples (leaving them out measured no better)
 Resuming skips complete chunks, so an interrupted run neither duplicates nor corrupts samples; it
 is refused when the settings or any of those config files differ from the ones recorded.
 """
@@ -55,18 +57,19 @@ class _Worker:
         start, stop = chunk * size, min((chunk + 1) * size, count)
         drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
                  for i in range(start, stop)}
-        results = {}
+        results, inverted = {}, {}
         pipeline.model.reset()  # every chunk starts from rest: a resumed chunk equals an uninterrupted one
         # solving similar activations one after another makes each warm start close to its equilibrium
         for i in sorted(drawn, key=lambda k: drawn[k][0].sum()):
             results[i] = pipeline.render_and_extract(drawn[i][0], settle_iterations=cls.settle_iterations)
-        rows = {k: [] for k in ('index', 'label', 'intensity', 'activations', 'aus', 'pose', 'success')}
+            inverted[i] = pipeline.model.inverted_elements()
+        rows = {k: [] for k in ('index', 'label', 'intensity', 'activations', 'aus', 'pose', 'success', 'inverted')}
         for i in range(start, stop):
             activation, s, label = drawn[i]
             result = results[i]
             for key, value in (('index', i), ('label', label), ('intensity', s), ('activations', activation),
                                ('aus', result.au_vector()), ('pose', result.pose_euler),
-                               ('success', result.success)):
+                               ('success', result.success), ('inverted', inverted[i])):
                 rows[key].append(value)
         path = _chunk_path(folder, chunk)
         partial = path.with_name(path.stem + '.part.npz')
@@ -139,7 +142,8 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     bar.close()
     data = load(folder)
     summary = {'samples': int(len(data['index'])), 'detected': int(data['success'].sum()),
-               'not_detected': int((~data['success']).sum()), 'chunks_generated_now': len(todo)}
+               'not_detected': int((~data['success']).sum()), 'folded': int((data['inverted'] > 0).sum()),
+               'chunks_generated_now': len(todo)}
     metadata['summary'] = summary
     meta_path.write_text(json.dumps(metadata, indent=1))
     return summary
@@ -158,4 +162,6 @@ def load(folder):
     if len(np.unique(data['index'])) != len(data['index']):
         raise ValueError(f'{folder}: duplicate sample indices in chunks')
     data['success'] = data['success'].astype(bool)
+    if 'inverted' not in data:  # data sets made before session 5 did not count inversions
+        data['inverted'] = np.zeros(len(data['index']), dtype=np.int64)
     return data

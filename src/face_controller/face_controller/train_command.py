@@ -30,7 +30,8 @@ def run(args):
         config['reproduction_weight'] = args.reproduction_weight
     network, history = train(data, meta['actuator_names'], meta['au_names'], config, progress=sys.stderr.isatty())
     network.metadata['dataset'] = {'path': str(args.dataset), 'samples': int(len(data['index'])),
-                                   'not_detected': int((~data['success']).sum()), 'seed': meta['seed']}
+                                   'not_detected': int((~data['success']).sum()),
+                                   'folded': int((data['inverted'] > 0).sum()), 'seed': meta['seed']}
     network.save(args.output)
     plot = Path(args.plot or Path(args.output).with_suffix('.png'))
     plot.parent.mkdir(parents=True, exist_ok=True)
