@@ -94,7 +94,7 @@ def _check_resumable(folder, old, metadata):
     recorded = old.get('config_sha256')
     if recorded is None:
         raise ValueError(f'{folder}: its metadata.json does not record the config its samples were made with '
-                         '(made before session 5); use another folder')
+                         '(made by an older neuroface); use another folder')
     changed = sorted(name for name in SAMPLE_CONFIG if recorded.get(name) != metadata['config_sha256'][name])
     if changed:
         raise ValueError(f'{folder} was generated with other config/{", config/".join(changed)}; resuming would '
@@ -162,6 +162,6 @@ def load(folder):
     if len(np.unique(data['index'])) != len(data['index']):
         raise ValueError(f'{folder}: duplicate sample indices in chunks')
     data['success'] = data['success'].astype(bool)
-    if 'inverted' not in data:  # data sets made before session 5 did not count inversions
+    if 'inverted' not in data:  # older data sets did not count inversions
         data['inverted'] = np.zeros(len(data['index']), dtype=np.int64)
     return data
