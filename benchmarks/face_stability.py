@@ -25,9 +25,9 @@ def random_activation(rng, size):
 def measure(model):
     """(inverted elements, displacement from the carried rest shape, fascia depth below the skull)."""
     n = model.n_surface
-    carried = model.rest + np.tile(model.skull - model.rest_skull, (3, 1))
     height = np.einsum('ij,ij->i', model.shown[2 * n:] - model.skull, model.skull_normal_now)
-    return model.inverted_elements(), float(np.abs(model.x - carried).max()), float(max(0.0, -height.min()))
+    return (model.inverted_elements(), float(np.abs(model.x - model.carried_rest()).max()),
+            float(max(0.0, -height.min())))
 
 
 def summarize(checks):

@@ -29,35 +29,33 @@ def test_mesh_opened_and_subdivided(model):
     assert model.n_surface == 1790 and model.n_free == 3 * 1790
 
 
-def _check(model, reference):
+def _check(model):
     x = model.x
     assert np.all(np.isfinite(x))
     # bounded displacement relative to where the skull (jaw included) carries the rest shape, in cm; the lip
     # corners under the (strong) depressors with the jaw open, slid and twisted reach ~3.2 cm in 2-iteration
     # transients after random activation jumps (it was 2.5 cm before the muscles were strengthened)
-    carried = reference + np.tile(model.skull - model.rest_skull, (3, 1))
-    assert np.abs(x - carried).max() < 3.5
+    assert np.abs(x - model.carried_rest()).max() < 3.5
 
 
 def test_random_activations_stable(model):
     rng = np.random.default_rng(0)
     model.reset()
-    rest = model.rest
     for k in range(1500):
         a = neutral_activation()
         a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
         model.step(a, iterations=2)
         if k % 50 == 0:
-            _check(model, rest)
+            _check(model)
     for a in (np.zeros(len(ACTUATOR_NAMES)), np.ones(len(ACTUATOR_NAMES))):
         model.settle(a)
-        _check(model, rest)
+        _check(model)
     for j in range(len(ACTUATOR_NAMES)):
         a = neutral_activation()
         a[j] = 1.0
         model.reset()
         model.step(a, iterations=30)
-        _check(model, rest)
+        _check(model)
 
 
 def test_no_inverted_elements(model):

@@ -36,6 +36,11 @@ def _chunk_path(folder, chunk):
     return Path(folder) / 'chunks' / f'chunk_{chunk:05d}.npz'
 
 
+def _chunk_files(folder):
+    """The complete chunks (temporary .part files excluded)."""
+    return sorted((Path(folder) / 'chunks').glob('chunk_*[0-9].npz'))
+
+
 class _Worker:
     """One per process: its own face model, GL context and extractor (one GL context per process)."""
     pipeline = None
@@ -89,7 +94,7 @@ def _check_resumable(folder, old, metadata):
         if old.get(key) != metadata[key]:
             raise ValueError(f'{folder} holds a data set with {key}={old.get(key)}, asked for {metadata[key]}; '
                              'use another folder or the same settings to resume')
-    if not any(_chunk_path(folder, c).is_file() for c in range(int(np.ceil(metadata['count'] / metadata['chunk'])))):
+    if not _chunk_files(folder):
         return  # nothing generated yet: nothing to mix with
     recorded = old.get('config_sha256')
     if recorded is None:
@@ -152,7 +157,7 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
 def load(folder):
     """All chunks concatenated, sorted by sample index."""
     folder = Path(folder)
-    paths = sorted((folder / 'chunks').glob('chunk_*[0-9].npz'))
+    paths = _chunk_files(folder)
     if not paths:
         raise FileNotFoundError(f'{folder}: no data chunks (run `neuroface generate {folder}`)')
     parts = [dict(np.load(p, allow_pickle=False)) for p in paths]

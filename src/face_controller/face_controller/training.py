@@ -53,11 +53,15 @@ def train(data, actuator_names, au_names, config=None, progress=True, threads=1)
     if weight > 0:
         forward = _fit_forward_model(torch, y_tr[:, :n_act], x_tr, config, generator, progress)
 
+    def reproduction(out, x):
+        """How far the AUs that the forward model reads from the (clipped) activations are from x."""
+        return loss_fn(forward(out[:, :n_act].clamp(0.0, 1.0)), x)
+
     def loss_of(model, x, y):
         out = model(x)
         loss = loss_fn(out, y)
         if forward is not None:
-            loss = loss + weight * loss_fn(forward(out[:, :n_act].clamp(0.0, 1.0)), x)
+            loss = loss + weight * reproduction(out, x)
         return loss
 
     model = _mlp(torch, [inputs.shape[1]] + list(config['hidden_layers']) + [targets.shape[1]])
@@ -70,8 +74,7 @@ def train(data, actuator_names, au_names, config=None, progress=True, threads=1)
             history['train_mse'].append(train_loss)
             history['validation_mse'].append(loss_fn(out, y_val).item())
             if forward is not None:
-                history['validation_reproduction_mse'].append(
-                    loss_fn(forward(out[:, :n_act].clamp(0.0, 1.0)), x_val).item())
+                history['validation_reproduction_mse'].append(reproduction(out, x_val).item())
     _fit(torch, model, lambda m, idx: loss_of(m, x_tr[idx], y_tr[idx]), len(x_tr), epochs,
          float(config['learning_rate']), batch, generator, 'train', progress, after_epoch)
     seconds = time.perf_counter() - start

@@ -781,6 +781,10 @@ class FaceModel:
         np.copyto(self.shown, self.x)
         self._project_inversions(self.shown, ratio=self.shown_min_area_ratio)
 
+    def carried_rest(self):
+        """The rest shape of all three layers moved as the skull (jaw included) has moved."""
+        return self.rest + np.tile(self.skull - self.rest_skull, (3, 1))
+
     def reset(self):
         self.x = self.rest.copy()
         np.copyto(self.shown, self.rest)
