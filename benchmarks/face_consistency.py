@@ -1,7 +1,8 @@
 """Self-consistency of the face: renders go through the project's AU extractor (face_perception) and
 (1) the face must be detected over the training distribution (face_controller's ExpressionSampler),
 (2) the muscles serving each AU must raise it monotonically over activation 0..1, (3) each expression
-preset must show its FACS signature.  AUs are measured relative to a neutral render at the same pose.
+preset must show its FACS signature.  AUs are measured relative to a neutral render at the same pose,
+with that render as the extractor's neutral face (face_perception.neutral).
 Prints JSON, writes Markdown tables."""
 import argparse
 import json
@@ -26,6 +27,7 @@ def main():
     parser.add_argument('--size', type=int, default=256)
     parser.add_argument('--skip', nargs='*', default=[], choices=['aus', 'expressions', 'detection'])
     args = parser.parse_args()
+    from face_controller.face_pipeline import rendered_neutral_features
     from face_perception.extractor import PIXEL_SHIFTS, AUExtractor
     from face_sim.expressions import BASIC_EXPRESSIONS, expression_activation
     from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES, activation_from_dict, load_muscle_config, neutral_activation
@@ -33,12 +35,13 @@ def main():
     from face_sim.tissue import FaceModel
     model = FaceModel()
     renderer = FaceRenderer(args.size, args.size, model=model)
-    extractor = AUExtractor(running_mode='image')
 
     def render(a, iterations=None):
         model.reset()
         model.settle(a, max_iterations=iterations)
         return renderer.render()
+
+    extractor = AUExtractor(running_mode='image', neutral=rendered_neutral_features(model, renderer))
 
     def mean_aus(a):
         """Mean and standard deviation over pixel-shifted copies (the detector's jitter, see extract_mean)."""

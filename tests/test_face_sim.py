@@ -178,10 +178,12 @@ SHORT_OF_SIGNATURE = {    # benchmarks/face_consistency.py, docs/face.md
 
 @pytest.fixture(scope='module')
 def extracted(model):
+    from face_controller.face_pipeline import rendered_neutral_features
     from face_perception.extractor import AUExtractor
     from face_sim.renderer import FaceRenderer
     renderer = FaceRenderer(256, 256, model=model)
-    extractor = AUExtractor(running_mode='image')
+    # the face's neutral render is the neutral its relative features (AU17's chin) are read against
+    extractor = AUExtractor(running_mode='image', neutral=rendered_neutral_features(model, renderer))
 
     def aus(a):
         model.reset()
@@ -202,3 +204,20 @@ def test_expression_presets_show_facs_signature(extracted, expression):
     found = aus(expression_activation(expression, 1.0))
     rise = {au: found[au] - neutral[au] for au in SIGNATURES[expression]}
     assert all(v > 0.1 for v in rise.values()), rise
+
+
+def _au_muscles():
+    from face_sim.muscles import load_muscle_config
+    return load_muscle_config()['au_muscles']
+
+
+@pytest.mark.parametrize('au', list(_au_muscles()))
+def test_muscles_serving_an_au_raise_it(extracted, au):
+    """Each of the 17 AUs rises clearly over neutral when its own muscles (config/face/muscles.yaml,
+    au_muscles) contract fully, and more than at a quarter of that (benchmarks/face_consistency.py
+    measures the whole curve)."""
+    aus, neutral = extracted
+    muscles = _au_muscles()[au]
+    rise = [aus(activation_from_dict({m: level for m in muscles}))[au] - neutral[au] for level in (0.25, 1.0)]
+    assert rise[1] > 0.1 and rise[1] > rise[0], (au, muscles, rise)
+

@@ -13,7 +13,7 @@ AU10: {mouthUpperUp: +, upper_lip_raise: +}
 AU12: {mouthSmile: +, corner_lift: +}
 AU14: {mouthDimple: +, mouthPress: '+1', mouth_width: +}
 AU15: {mouthFrown: +, corner_lift: '-'}
-AU17: {mouthShrugLower: +, chin_raise: +}
+AU17: {mouthShrugLower: +, chin_raise: +, chin_raise_rel: +}
 AU20: {mouthStretch: +, mouth_width: +}
 AU23: {mouthPress: +, mouthRollLower: +, mouthRollUpper: +}
 AU25: {lip_gap: +, jawOpen: +}

@@ -61,10 +61,11 @@ aus:
       mouthFrown: 1.5
       corner_lift: -0.9745
   AU17:
-    offset: 0.1707
+    offset: 0.0318
     features:
-      mouthShrugLower: 3.8822
-      chin_raise: 0.4082
+      mouthShrugLower: 3.9774
+      chin_raise: 0.1422
+      chin_raise_rel: 5.1302
   AU20:
     offset: -0.0674
     features:

@@ -29,6 +29,7 @@ CHUNK = 50
 # settle budget. Their sha256 go into metadata.json; a resume with any of them changed would mix two
 # data sets.
 SAMPLE_CONFIG = ('face/muscles.yaml', 'face/tissue.yaml', 'face/render.yaml', 'perception/au_mapping.yaml',
+                 'perception/neutral.yaml',
                  'face_controller/expressions.yaml', 'face_controller/generation.yaml')
 
 

@@ -1,10 +1,22 @@
 """activation vector -> simulated face -> rendered image -> AUs read back by our own extractor."""
 from face_perception.action_units import AU_NAMES
-from face_perception.extractor import AUExtractor
+from face_perception.extractor import AUExtractor, neutral_features
+
+
+def rendered_neutral_features(model, renderer):
+    """The extractor features of the model's neutral face, settled from rest and rendered frontally:
+    the neutral its renders are read against (face_perception.neutral). Leaves the model at rest."""
+    from face_sim.muscles import neutral_activation
+    model.reset()
+    model.settle(neutral_activation())
+    features = neutral_features(renderer.render(), 'the rendered neutral face')
+    model.reset()
+    return features
 
 
 class FacePipeline:
-    """One face model, one renderer (one GL context) and one IMAGE-mode extractor."""
+    """One face model, one renderer (one GL context) and one IMAGE-mode extractor that reads the renders
+    against the face's own neutral render."""
 
     def __init__(self, width=256, height=256):
         from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
@@ -13,7 +25,8 @@ class FacePipeline:
         self.actuator_names, self.muscle_names = list(ACTUATOR_NAMES), list(MUSCLE_NAMES)
         self.model = FaceModel()
         self.renderer = FaceRenderer(width, height, model=self.model)
-        self.extractor = AUExtractor(running_mode='image')
+        self.extractor = AUExtractor(running_mode='image',
+                                     neutral=rendered_neutral_features(self.model, self.renderer))
 
     @staticmethod
     def describe():

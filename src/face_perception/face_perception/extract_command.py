@@ -11,19 +11,24 @@ def add_arguments(parser):
     parser.add_argument('--normalize', action='store_true',
                         help='also normalize each AU over the whole input (thesis 5.2.2)')
     parser.add_argument('--max-frames', type=int, default=None, help='stop after this many frames')
+    parser.add_argument('--neutral', default=None, metavar='IMAGE',
+                        help="a neutral photo of the same person, against which the chin (AU17) is read "
+                             "(default: a video's own least raised chin so far; none for stills)")
 
 
-def extract_rows(input_spec, face='largest', max_frames=None, progress=True):
+def extract_rows(input_spec, face='largest', max_frames=None, progress=True, neutral_image=None):
     """(rows, results) for every frame of `input_spec`."""
     from tqdm import tqdm
     from face_perception.extractor import AUExtractor
     from face_perception.frame_sources import is_still_input, open_source
     from face_perception.openface_csv import result_row
+    from face_perception.extractor import neutral_from_image
+    neutral = neutral_from_image(neutral_image, '--neutral') if neutral_image else None
     source = open_source(input_spec)
     total = getattr(source, 'frame_count', None) or len(getattr(source, 'paths', [])) or None
     mode = 'image' if is_still_input(input_spec) else 'video'
     rows, results = [], []
-    with AUExtractor(running_mode=mode, face_selection=face) as extractor:
+    with AUExtractor(running_mode=mode, face_selection=face, neutral=neutral) as extractor:
         for frame in tqdm(source, total=total, unit='frame', disable=not progress, desc='extract'):
             if max_frames is not None and frame.index >= max_frames:
                 break
@@ -38,7 +43,8 @@ def run(args):
     from face_perception.action_units import AU_NAMES
     from face_perception.normalization import normalize_set
     from face_perception.openface_csv import write_openface_csv
-    rows, results = extract_rows(args.input, args.face, args.max_frames, progress=sys.stderr.isatty())
+    rows, results = extract_rows(args.input, args.face, args.max_frames, progress=sys.stderr.isatty(),
+                                 neutral_image=args.neutral)
     if args.normalize:
         good = [i for i, r in enumerate(results) if r.success]
         if good:

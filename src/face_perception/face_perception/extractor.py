@@ -6,6 +6,7 @@ import numpy as np
 from face_perception.action_units import AU_NAMES, AUMapping, au_features
 from face_perception.head_pose import euler_xyz, quaternion_from_rotation, rotation_from_transform, translation_mm
 from face_perception.landmarker import FaceLandmarker
+from face_perception.neutral import NeutralBaseline
 
 FACE_SELECTIONS = ('largest', 'central', 'first')
 PIXEL_SHIFTS = ((0, 0), (1, 0), (0, 1), (-1, 0), (0, -1), (2, 1), (-1, 2))
@@ -42,14 +43,20 @@ def check_frame(rgb):
 
 
 class AUExtractor:
-    """Frame in, FaceResult out. running_mode 'video' for streams, 'image' for stills."""
+    """Frame in, FaceResult out. running_mode 'video' for streams, 'image' for stills.
 
-    def __init__(self, running_mode='image', face_selection='largest', max_faces=4, mapping=None, model_path=None):
+    `neutral`: the subject's neutral-face features (`neutral_features`), against which the relative
+    features are read (face_perception.neutral). Without one, a video's neutral is a running low
+    percentile of its frames and a still has none."""
+
+    def __init__(self, running_mode='image', face_selection='largest', max_faces=4, mapping=None, model_path=None,
+                 neutral=None):
         if face_selection not in FACE_SELECTIONS:
             raise ValueError(f'face_selection must be one of {FACE_SELECTIONS}, got {face_selection!r}')
         self.face_selection = face_selection
         self.landmarker = FaceLandmarker(running_mode, max_faces=max_faces, model_path=model_path)
         self.mapping = mapping if mapping is not None else AUMapping()
+        self.neutral = NeutralBaseline(neutral, running=running_mode == 'video')
 
     def _pick(self, faces, width, height):
         if self.face_selection == 'first' or len(faces) == 1:
@@ -68,7 +75,7 @@ class AUExtractor:
             return FaceResult(False, reason='no face detected')
         face = self._pick(faces, rgb.shape[1], rgb.shape[0])
         rotation = rotation_from_transform(face.transform)
-        features = au_features(face, rotation)
+        features = self.neutral.add_relative(au_features(face, rotation))
         aus = self.mapping(features) if self.mapping else {au: 0.0 for au in AU_NAMES}
         # MediaPipe gives no per-face score after tracking; a face whose landmarks leave the frame is less certain.
         inside = np.mean((face.landmarks[:, 0] >= 0) & (face.landmarks[:, 0] <= 1) &
@@ -99,8 +106,36 @@ class AUExtractor:
     def close(self):
         self.landmarker.close()
 
+
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
         self.close()
+
+
+def neutral_features(rgb, source='the neutral image', model_path=None):
+    """Features of a neutral face (mean over pixel-shifted copies, as `extract_mean`), for `neutral=`."""
+    readings = []
+    with AUExtractor(running_mode='image', model_path=model_path) as extractor:
+        for dy, dx in PIXEL_SHIFTS:
+            result = extractor.extract(np.ascontiguousarray(np.roll(rgb, (dy, dx), axis=(0, 1))))
+            if not result.success:
+                if result.reason != 'no face detected':
+                    raise ValueError(f'{source}: {result.reason}')
+                continue
+            readings.append(result.features)
+    if not readings:
+        raise ValueError(f'{source}: no face detected, so it cannot serve as the neutral face')
+    return {name: float(np.mean([r[name] for r in readings])) for name in readings[0] if not name.endswith('_rel')}
+
+
+def neutral_from_image(image_path, what='neutral image'):
+    """`neutral_features` of a neutral photo file; errors name `what` and the file."""
+    from pathlib import Path
+    from face_perception.frame_sources import IMAGE_SUFFIXES, open_source
+    path = Path(image_path)
+    if path.is_dir() or path.suffix.lower() not in IMAGE_SUFFIXES:
+        raise ValueError(f'{what} {path}: expected one image file ({", ".join(sorted(IMAGE_SUFFIXES))})')
+    frame = next(iter(open_source(str(path))))
+    return neutral_features(frame.rgb, f'{what} {path}')

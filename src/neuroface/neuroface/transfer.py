@@ -40,6 +40,8 @@ class Transfer:
         self.network = network or ExpressionNetwork.load(default_weights_path())
         self.model = FaceModel()
         self.renderer = FaceRenderer(size, size, model=self.model)
+        from face_controller.face_pipeline import rendered_neutral_features
+        self.neutral_features = rendered_neutral_features(self.model, self.renderer)
         self.neck = None
         if use_neck:
             from neck_controller.simulation import NeckSimulation
@@ -66,7 +68,7 @@ class Transfer:
         # The renders are read back by a second extractor in a worker thread: MediaPipe and the face
         # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
         from face_perception.extractor import AUExtractor
-        reader = AUExtractor(running_mode='image' if still else 'video')
+        reader = AUExtractor(running_mode='image' if still else 'video', neutral=self.neutral_features)
         with reader, ThreadPoolExecutor(max_workers=1) as worker:  # one worker: frames read in order
             for i, frame in tqdm(zip(range(count), frames), total=count, desc='transfer', unit='frame',
                                  disable=not progress):

@@ -11,7 +11,7 @@ from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Image, JointState
 
 from face_perception.action_units import AU_NAMES
-from face_perception.extractor import FACE_SELECTIONS, AUExtractor, FaceResult
+from face_perception.extractor import FACE_SELECTIONS, AUExtractor, FaceResult, neutral_from_image
 from face_perception.normalization import OnlineAUNormalizer
 from neuroface import ros_lifecycle
 from neuroface.ros_messages import BadImage, image_to_rgb, named_vector
@@ -26,10 +26,15 @@ class AUExtractorNode(Node):
         self.declare_parameter('face_selection', 'largest')  # largest | central | first
         self.declare_parameter('normalize', False)           # online per-AU normalization
         self.declare_parameter('normalize_warmup_frames', 30)
+        # a neutral photo of the subject, against which the chin (AU17) is read; '' = the stream's own
+        # least raised chin so far (face_perception.neutral)
+        self.declare_parameter('neutral_image', '')
         selection = self.get_parameter('face_selection').value
         if selection not in FACE_SELECTIONS:
             raise ValueError(f'parameter face_selection must be one of {FACE_SELECTIONS}, got {selection!r}')
-        self.extractor = AUExtractor(running_mode='video', face_selection=selection)
+        neutral_image = self.get_parameter('neutral_image').value
+        neutral = neutral_from_image(neutral_image, 'parameter neutral_image') if neutral_image else None
+        self.extractor = AUExtractor(running_mode='video', face_selection=selection, neutral=neutral)
         self.normalizer = (OnlineAUNormalizer(len(AU_NAMES), self.get_parameter('normalize_warmup_frames').value)
                            if self.get_parameter('normalize').value else None)
         self.au_publisher = self.create_publisher(JointState, 'face/action_units', 10)

@@ -1,0 +1,61 @@
+"""A subject's neutral face, for the features read relative to it (config/perception/neutral.yaml).
+
+Some landmark geometry differs more between people at rest than one person's muscles change it: the
+lower lip to chin distance is the example (AU17). OpenFace's dynamic models handle this by
+subtracting each person's neutral; here each such feature gets a '<name>_rel' twin, the feature
+minus the subject's neutral value, which the AU mapping may weigh like any other feature.
+"""
+from collections import deque
+
+import numpy as np
+
+from neuroface.paths import load_config
+
+
+class NeutralBaseline:
+    """The neutral value of each relative feature: fixed (from a neutral image), running (a low
+    percentile of a stream's frames so far) or unknown (every '_rel' feature reads 0)."""
+
+    def __init__(self, neutral=None, running=False, config=None):
+        config = config if config is not None else load_config('perception/neutral.yaml')
+        self.names = tuple(config['relative_features'])
+        self.percentile = float(config['running_percentile'])
+        window = int(config['window_frames'])
+        if not 0.0 <= self.percentile <= 100.0:
+            raise ValueError(f'perception/neutral.yaml: running_percentile must be in [0, 100], got {self.percentile}')
+        if window < 1:
+            raise ValueError(f'perception/neutral.yaml: window_frames must be >= 1, got {window}')
+        self.fixed = None
+        self.running = running
+        self.history = {name: deque(maxlen=window) for name in self.names}
+        if neutral is not None:
+            self.set(neutral)
+
+    def set(self, neutral_features):
+        """Fix the neutral to these feature values (a dict holding at least the relative features)."""
+        missing = [name for name in self.names if name not in neutral_features]
+        if missing:
+            raise ValueError(f'neutral features lack {missing}; expected the features of a neutral face')
+        values = {name: float(neutral_features[name]) for name in self.names}
+        bad = [name for name, v in values.items() if not np.isfinite(v)]
+        if bad:
+            raise ValueError(f'neutral features {bad} are not finite')
+        self.fixed = values
+
+    def add_relative(self, features):
+        """Add '<name>_rel' to `features` (in place) and return it."""
+        if self.fixed is None and self.running:
+            for name in self.names:
+                if np.isfinite(features[name]):
+                    self.history[name].append(features[name])
+        for name in self.names:
+            base = self._neutral_value(name)
+            features[name + '_rel'] = 0.0 if base is None else float(features[name] - base)
+        return features
+
+    def _neutral_value(self, name):
+        if self.fixed is not None:
+            return self.fixed[name]
+        if self.running and self.history[name]:
+            return float(np.percentile(self.history[name], self.percentile))
+        return None
