@@ -5,9 +5,9 @@ learning_rate: 0.01
 batch_size: 32
 epochs: 100
 validation_share: 0.1
-seed: 0
+seed: 1
 # AU reproduction: a forward model (activations -> the AUs read from the render) is fitted first;
 # the network's loss adds reproduction_weight x MSE(forward(network(AUs)), AUs), so that among the
 # muscle mixes that make an expression it prefers the ones whose render reads back as the input.
-reproduction_weight: 3.0
+reproduction_weight: 10.0
 forward_hidden_layers: [100, 100]
