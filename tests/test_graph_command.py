@@ -34,6 +34,32 @@ def test_graph_command_renders_the_face(ros_node, asset, mode):
     assert not graph_children(), 'node processes left behind by neuroface graph'
 
 
+@pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+def test_graph_command_stops_on_a_signal_though_started_with_sigint_ignored(asset, signum):
+    """A shell starts background jobs (`cmd &`, nohup) with SIGINT ignored. `neuroface graph` must still stop
+    on SIGINT, and on SIGTERM, and take its node processes with it."""
+    import time
+    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', str(asset('single_face.mp4')),
+                              '--loop', '--duration', '120'], start_new_session=True,
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN),
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    output = ''
+    try:
+        time.sleep(8)
+        os.kill(graph.pid, signum)
+        output, _ = graph.communicate(timeout=30)
+    finally:
+        if graph.poll() is None:
+            os.killpg(graph.pid, signal.SIGKILL)
+        left_behind = graph_children()
+        for pid in left_behind:          # never leave them running, whatever the outcome
+            os.kill(pid, signal.SIGKILL)
+        if not output:
+            output, _ = graph.communicate()
+    assert graph.returncode == 0, output[-2000:]
+    assert not left_behind, 'node processes left behind by neuroface graph'
+
+
 def graph_children():
     """Processes still running with a `neuroface graph` parameter file on their command line."""
     found = []

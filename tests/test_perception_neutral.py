@@ -62,3 +62,5 @@ def test_neutral_photo_of_the_same_face(rgb_of, tmp_path):
         neutral_from_image(blank)
     with pytest.raises(ValueError, match='expected one image file'):
         neutral_from_image(tmp_path)
+    with pytest.raises(ValueError, match='gone.jpg'):
+        neutral_from_image(tmp_path / 'gone.jpg')

@@ -39,6 +39,15 @@ def test_video_source_rejects_corrupt_file(node_processes, tmp_path):
     assert 'corrupt.mp4' in node_processes.log(process)
 
 
+def test_au_extractor_rejects_a_neutral_image_without_a_face(node_processes, tmp_path):
+    import cv2
+    wall = tmp_path / 'wall.png'
+    cv2.imwrite(str(wall), np.full((128, 128, 3), 128, np.uint8))
+    process = node_processes.start('au_extractor', params={'neutral_image': str(wall)})
+    assert process.wait(timeout=30) == 2
+    assert 'parameter neutral_image' in node_processes.log(process) and 'wall.png: no face detected' in node_processes.log(process)
+
+
 def _garbage_image(stamp):
     msg = Image()
     msg.header.stamp = stamp

@@ -19,10 +19,9 @@ def add_arguments(parser):
 def extract_rows(input_spec, face='largest', max_frames=None, progress=True, neutral_image=None):
     """(rows, results) for every frame of `input_spec`."""
     from tqdm import tqdm
-    from face_perception.extractor import AUExtractor
+    from face_perception.extractor import AUExtractor, neutral_from_image
     from face_perception.frame_sources import is_still_input, open_source
     from face_perception.openface_csv import result_row
-    from face_perception.extractor import neutral_from_image
     neutral = neutral_from_image(neutral_image, '--neutral') if neutral_image else None
     source = open_source(input_spec)
     total = getattr(source, 'frame_count', None) or len(getattr(source, 'paths', [])) or None

@@ -106,7 +106,6 @@ class AUExtractor:
     def close(self):
         self.landmarker.close()
 
-
     def __enter__(self):
         return self
 
@@ -133,9 +132,12 @@ def neutral_features(rgb, source='the neutral image', model_path=None):
 def neutral_from_image(image_path, what='neutral image'):
     """`neutral_features` of a neutral photo file; errors name `what` and the file."""
     from pathlib import Path
-    from face_perception.frame_sources import IMAGE_SUFFIXES, open_source
+    from face_perception.frame_sources import IMAGE_SUFFIXES, FrameSourceError, open_source
     path = Path(image_path)
     if path.is_dir() or path.suffix.lower() not in IMAGE_SUFFIXES:
         raise ValueError(f'{what} {path}: expected one image file ({", ".join(sorted(IMAGE_SUFFIXES))})')
-    frame = next(iter(open_source(str(path))))
+    try:
+        frame = next(iter(open_source(str(path))))
+    except FrameSourceError as error:       # missing or unreadable: a ValueError like every other bad input here
+        raise ValueError(f'{what}: {error}') from error
     return neutral_features(frame.rgb, f'{what} {path}')

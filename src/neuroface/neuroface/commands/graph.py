@@ -112,33 +112,49 @@ def run_composed(source, params_file, duration):
     return 0
 
 
-def run_processes(source, params_file, duration):
+def run_processes(source, params_file, duration, stop_timeout=10.0):
     bin_dir = Path(sys.executable).parent
     processes = []
+    # Explicit handlers, not Python's KeyboardInterrupt: a shell starts background jobs with SIGINT
+    # ignored, and Python then installs no SIGINT handler at all (so Ctrl-C / `kill -INT` did nothing
+    # and the nodes outlived a SIGKILL of this process). SIGTERM (systemd, docker stop) stops it too.
+    stopping = []
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: stopping.append(True))
     try:
         for package, executable, _, _ in NODES + [source[:4]]:
             processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
                                               start_new_session=True))
+            if stopping:
+                return 0
         print(f'graph: {len(processes)} processes; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None
-        while end is None or time.monotonic() < end:
+        while not stopping and (end is None or time.monotonic() < end):
             time.sleep(0.2)
             dead = [p for p in processes if p.poll() is not None and p.returncode not in (0,)]
             if dead:
                 print(f'graph: a node exited with {dead[0].returncode}: {dead[0].args[0]}', file=sys.stderr)
                 return 1
-    except KeyboardInterrupt:
-        pass
     finally:
-        for p in processes:
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-        for p in processes:
-            try:
-                p.wait(10)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
+        stop_processes(processes, stop_timeout)
     return 0
+
+
+def stop_processes(processes, timeout):
+    """SIGINT to every node's process group, then SIGKILL to those still running after `timeout` s in all."""
+    for p in processes:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGINT)
+    deadline = time.monotonic() + timeout
+    for p in processes:
+        try:
+            p.wait(max(0.0, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            try:
+                os.killpg(p.pid, signal.SIGKILL)
+            except ProcessLookupError:      # it exited just now
+                pass
+            p.wait()
 
 
 def run(args):
