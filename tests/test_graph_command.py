@@ -27,6 +27,8 @@ def test_graph_command_renders_the_face(ros_node, asset, mode):
             output, _ = graph.communicate(timeout=20)
         except subprocess.TimeoutExpired:
             os.killpg(graph.pid, signal.SIGKILL)
+            for pid in graph_children():    # their inherited stdout would keep communicate() waiting
+                os.kill(pid, signal.SIGKILL)
             output, _ = graph.communicate()
     assert graph.returncode == 0, output[-2000:]
     with pytest.raises(ProcessLookupError):
