@@ -4,3 +4,4 @@ au_extractor:
     face_selection: largest         # largest | central | first
     normalize: false                # online per-AU normalization (thesis 5.2.2)
     normalize_warmup_frames: 30
+    neutral_image: ''               # a neutral photo of the subject for the chin (AU17); '' = the stream's own
