@@ -58,6 +58,25 @@ def test_extract_cli_writes_openface_csv(tmp_path, asset):
     assert rows[0]['AU12_r'] > 1.0 and rows[1]['AU12_r'] == 0.0
 
 
+def test_extract_cli_reads_the_chin_against_a_neutral_photo(tmp_path, asset):
+    """--neutral: the chin (AU17) is read against the given neutral face; a bad photo is refused by name."""
+    def au17(*extra):
+        out = tmp_path / 'aus.csv'
+        result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', asset('happy.jpg'), '-o', str(out),
+                                 *extra], capture_output=True, text=True)
+        assert result.returncode == 0, result.stderr
+        return read_openface_csv(out)[0]['AU17_r']
+    # single_face.jpg's neutral chin sits 0.1 inter-ocular distances lower than happy.jpg's: relative to
+    # it, happy.jpg's chin reads as raised
+    assert au17('--neutral', asset('single_face.jpg')) > au17() + 0.2
+    bad = tmp_path / 'blank.png'
+    bad.write_text('no pixels here')
+    result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', asset('happy.jpg'), '-o',
+                             str(tmp_path / 'o.csv'), '--neutral', str(bad)], capture_output=True, text=True)
+    assert result.returncode == 2 and '--neutral' in result.stderr and 'blank.png' in result.stderr
+    assert not (tmp_path / 'o.csv').exists()
+
+
 def test_extract_cli_reports_unreadable_input(tmp_path):
     bad = tmp_path / 'x.png'
     bad.write_text('no pixels here')

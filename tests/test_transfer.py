@@ -70,6 +70,13 @@ def test_transfer_rejects_a_missing_input(tmp_path):
     assert result.returncode == 2 and 'nothing.mp4' in result.stderr
 
 
+def test_transfer_rejects_a_neutral_photo_without_a_face(tmp_path, asset):
+    wall = tmp_path / 'wall.png'
+    cv2.imwrite(str(wall), np.full((128, 128, 3), 128, np.uint8))
+    result = neuroface('transfer', asset('happy.jpg'), '-o', tmp_path / 'out', '--neutral', wall)
+    assert result.returncode == 2 and 'wall.png: no face detected' in result.stderr
+
+
 def test_render_cli_writes_png(tmp_path):
     png = tmp_path / 'joy.png'
     result = neuroface('render', '--expression', 'joy', '--intensity', 0.8, '--output', png)

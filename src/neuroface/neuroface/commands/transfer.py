@@ -10,6 +10,9 @@ def add_arguments(parser):
     parser.add_argument('--size', type=int, default=256, help='render size in pixels')
     parser.add_argument('--max-frames', type=int, default=None, help='stop after this many frames')
     parser.add_argument('--no-neck', action='store_true', help='keep the head still (skip the neck simulation)')
+    parser.add_argument('--neutral', default=None, metavar='IMAGE',
+                        help="a neutral photo of the source's subject, against which its chin (AU17) is read "
+                             "(default: a video's own least raised chin so far; none for stills)")
 
 
 def open_frames(spec, max_frames=None):
@@ -35,12 +38,13 @@ def run(args):
     import json
     import sys
     import time
-    from face_perception.extractor import AUExtractor
+    from face_perception.extractor import AUExtractor, neutral_from_image
     from neuroface.transfer import SideBySideWriter, Transfer, write_outputs
     seconds = {}
     started = time.perf_counter()
+    neutral = neutral_from_image(args.neutral, '--neutral') if args.neutral else None
     frames, fps, still = open_frames(args.input, args.max_frames)
-    with AUExtractor(running_mode='image' if still else 'video') as extractor:
+    with AUExtractor(running_mode='image' if still else 'video', neutral=neutral) as extractor:
         source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames())]
     if not source_results:
         raise ValueError(f'{args.input}: no frames')
