@@ -79,6 +79,12 @@ class NodeProcesses:
 
 
 @pytest.fixture
+def ros_isolated():
+    """For tests that start ROS processes themselves: fail unless DDS is confined to loopback."""
+    _require_isolation()
+
+
+@pytest.fixture
 def node_processes(tmp_path):
     _require_isolation()
     processes = NodeProcesses(tmp_path)

@@ -37,7 +37,7 @@ def test_graph_command_renders_the_face(ros_node, asset, mode):
 
 
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
-def test_graph_command_stops_on_a_signal_though_started_with_sigint_ignored(asset, signum):
+def test_graph_command_stops_on_a_signal_though_started_with_sigint_ignored(ros_isolated, asset, signum):
     """A shell starts background jobs (`cmd &`, nohup) with SIGINT ignored. `neuroface graph` must still stop
     on SIGINT, and on SIGTERM, and take its node processes with it."""
     import time
