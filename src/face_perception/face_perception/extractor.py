@@ -92,16 +92,17 @@ class AUExtractor:
         MediaPipe's reading of one rendered face moves with a one-pixel shift by about 0.03 (AU04,
         AU09) to 0.1 (AU06) on the 0-5 scale; averaging brings a small rise above that.  Returns
         (mean, standard deviation) dicts over the shifts that found a face, or None if none did."""
-        readings = []
-        for dy, dx in shifts:
-            result = self.extract(np.ascontiguousarray(np.roll(rgb, (dy, dx), axis=(0, 1))))
-            if result.success:
-                readings.append(result.au_vector())
+        readings = [result.au_vector() for result in self.extract_shifted(rgb, shifts)]
         if not readings:
             return None
         readings = np.array(readings)
         mean, sd = readings.mean(axis=0), readings.std(axis=0)
         return dict(zip(AU_NAMES, mean.tolist())), dict(zip(AU_NAMES, sd.tolist()))
+
+    def extract_shifted(self, rgb, shifts=PIXEL_SHIFTS):
+        """The successful results for copies of a still shifted by `shifts` ((dy, dx) pixels)."""
+        results = (self.extract(np.ascontiguousarray(np.roll(rgb, (dy, dx), axis=(0, 1)))) for dy, dx in shifts)
+        return [result for result in results if result.success]
 
     def close(self):
         self.landmarker.close()
@@ -115,15 +116,11 @@ class AUExtractor:
 
 def neutral_features(rgb, source='the neutral image', model_path=None):
     """Features of a neutral face (mean over pixel-shifted copies, as `extract_mean`), for `neutral=`."""
-    readings = []
+    problem = check_frame(rgb)
+    if problem:
+        raise ValueError(f'{source}: {problem}')
     with AUExtractor(running_mode='image', model_path=model_path) as extractor:
-        for dy, dx in PIXEL_SHIFTS:
-            result = extractor.extract(np.ascontiguousarray(np.roll(rgb, (dy, dx), axis=(0, 1))))
-            if not result.success:
-                if result.reason != 'no face detected':
-                    raise ValueError(f'{source}: {result.reason}')
-                continue
-            readings.append(result.features)
+        readings = [result.features for result in extractor.extract_shifted(rgb)]
     if not readings:
         raise ValueError(f'{source}: no face detected, so it cannot serve as the neutral face')
     return {name: float(np.mean([r[name] for r in readings])) for name in readings[0] if not name.endswith('_rel')}

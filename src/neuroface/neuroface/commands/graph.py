@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -118,18 +119,18 @@ def run_processes(source, params_file, duration, stop_timeout=10.0):
     # Explicit handlers, not Python's KeyboardInterrupt: a shell starts background jobs with SIGINT
     # ignored, and Python then installs no SIGINT handler at all (so Ctrl-C / `kill -INT` did nothing
     # and the nodes outlived a SIGKILL of this process). SIGTERM (systemd, docker stop) stops it too.
-    stopping = []
+    stopping = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: stopping.append(True))
+        signal.signal(signum, lambda *_: stopping.set())
     try:
         for package, executable, _, _ in NODES + [source[:4]]:
             processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
                                               start_new_session=True))
-            if stopping:
+            if stopping.is_set():
                 return 0
         print(f'graph: {len(processes)} processes; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None
-        while not stopping and (end is None or time.monotonic() < end):
+        while not stopping.is_set() and (end is None or time.monotonic() < end):
             time.sleep(0.2)
             dead = [p for p in processes if p.poll() is not None and p.returncode not in (0,)]
             if dead:
