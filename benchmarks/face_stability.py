@@ -2,7 +2,7 @@
 probability 0.3 at a level drawn from U[0, 1] (as in tests/test_face_sim.py's randomized test).
 
 - video mode: `--steps` frames of FaceModel.step (2 iterations a frame), a new random vector every
-  frame, checked every 10th frame;
+  frame, each frame checked (`--check-every N`: every Nth);
 - stills: `--settles` random vectors, each settled from rest.
 
 With `--sampler`, the draws are the training distribution instead (face_controller's ExpressionSampler:
@@ -42,7 +42,8 @@ def summarize(checks):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--steps', type=int, default=1500, help='video-mode frames (checked every 10th)')
+    parser.add_argument('--steps', type=int, default=1500, help='video-mode frames')
+    parser.add_argument('--check-every', type=int, default=1, help='check every Nth video-mode frame')
     parser.add_argument('--settles', type=int, default=100, help='random vectors settled from rest')
     parser.add_argument('--seed', type=int, default=1)
     parser.add_argument('--sampler', action='store_true', help='draw from the training distribution')
@@ -61,7 +62,7 @@ def main():
     model.reset()
     for k in range(args.steps):
         model.step(draw(k), iterations=2)
-        if k % 10 == 0:
+        if k % args.check_every == 0:
             steps.append((k, *measure(model)))
     settles = []
     for k in range(args.settles):

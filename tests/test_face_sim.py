@@ -41,28 +41,37 @@ def _check(model):
 def test_random_activations_stable(model):
     rng = np.random.default_rng(0)
     model.reset()
-    folded = []
+    folded = {}
     for k in range(1500):
         a = neutral_activation()
         a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
         model.step(a, iterations=2)
-        if k % 10 == 0:
-            folded.append(model.inverted_elements())
+        if model.inverted_elements():
+            folded[k] = model.inverted_elements()
         if k % 50 == 0:
             _check(model)
-    # The issue asks for no inverted element at all. A few per cent of random vectors still fold one
-    # element or a few (1 of these 150 frames; docs/face.md, "Folds under random activations"); this
-    # keeps that share from growing.
-    assert sum(c > 0 for c in folded) <= 0.05 * len(folded) and max(folded) <= 5, folded
-    for a in (np.zeros(len(ACTUATOR_NAMES)), np.ones(len(ACTUATOR_NAMES))):
+    for k in range(30):         # random stills, each settled from rest
+        a = neutral_activation()
+        a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
+        model.reset()
         model.settle(a)
         _check(model)
-    for j in range(len(ACTUATOR_NAMES)):
+        if model.inverted_elements():
+            folded[f'still {k}'] = model.inverted_elements()
+    for name, a in (('all zero', np.zeros(len(ACTUATOR_NAMES))), ('all one', np.ones(len(ACTUATOR_NAMES)))):
+        model.settle(a)
+        _check(model)
+        if model.inverted_elements():
+            folded[name] = model.inverted_elements()
+    for j, name in enumerate(ACTUATOR_NAMES):
         a = neutral_activation()
         a[j] = 1.0
         model.reset()
         model.step(a, iterations=30)
         _check(model)
+        if model.inverted_elements():
+            folded[name] = model.inverted_elements()
+    assert not folded, f'inverted elements (frame or vector: count): {folded}'
 
 
 def test_no_inverted_elements(model):

@@ -350,10 +350,12 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
 
 
 @numba.njit(cache=True, nogil=True)
-def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min_ratio, sweeps, max_step, n_surface):
+def _prism_fix(x, prisms, checked, rest_volume, min_ratio, sweeps, max_step, n_surface):
     """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
-    rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
-    reference normal (rigid translations, so neither triangle changes shape)."""
+    rest is re-inflated: its epidermis corners move out and its fascia corners in, along the sum of the two
+    triangles' area vectors (rigid translations, so neither triangle changes shape), at most `max_step`.
+    Along that direction the volume grows fastest whatever the tilt; along the reference normal (up to
+    session 6) a prism whose triangles had turned edge-on could not be re-inflated and stayed inside out."""
     fo = 2 * n_surface
     fixes = 0
     for sweep in range(sweeps):
@@ -366,6 +368,7 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min
             e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
             f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
             f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
+            # volume = (s . h) / 4, s the sum of the two triangles' doubled area vectors, h the centroid offset
             sx = e1y * e2z - e1z * e2y + f1y * f2z - f1z * f2y
             sy = e1z * e2x - e1x * e2z + f1z * f2x - f1x * f2z
             sz = e1x * e2y - e1y * e2x + f1x * f2y - f1y * f2x
@@ -376,14 +379,15 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min
             target = min_ratio * rest_volume[t]
             if volume >= target:
                 continue
-            n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-            rate = 0.5 * (sx * n0 + sy * n1 + sz * n2)
-            if rate < 0.25 * rest_rate[t]:    # too tilted for a translation along the normal to help
+            # translate the epidermis corners along s and the fascia corners against it: each triangle keeps
+            # its shape, and the volume grows at |s| / 2 per unit of (two-sided) move whatever the tilt
+            norm = np.sqrt(sx * sx + sy * sy + sz * sz)
+            if norm < 1e-12:
                 continue
-            d = min((target - volume) / rate * 1.05, max_step)    # bounded: a nearly flat prism cannot explode
+            d = min(1.05 * (target - volume) / (0.5 * norm), max_step) / norm
             for v in (a, b, c):
-                x[v, 0] += d * n0; x[v, 1] += d * n1; x[v, 2] += d * n2
-                x[fo + v, 0] -= d * n0; x[fo + v, 1] -= d * n1; x[fo + v, 2] -= d * n2
+                x[v, 0] += d * sx; x[v, 1] += d * sy; x[v, 2] += d * sz
+                x[fo + v, 0] -= d * sx; x[fo + v, 1] -= d * sy; x[fo + v, 2] -= d * sz
             changed += 1
         fixes += changed
         if changed == 0:
@@ -465,11 +469,6 @@ class FaceModel:
         self.rest_triangle_area = 0.5 * np.linalg.norm(np.cross(rest_skin[self.triangles[:, 1]] - rest_skin[self.triangles[:, 0]],
                                                                 rest_skin[self.triangles[:, 2]] - rest_skin[self.triangles[:, 0]]), axis=1)
         self.rest_thickness = np.linalg.norm(self.rest[:n] - self.rest[2 * n:], axis=1)
-        t = self.triangles
-        r = self.rest
-        ne = np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
-        nf = np.cross(r[2 * n + t[:, 1]] - r[2 * n + t[:, 0]], r[2 * n + t[:, 2]] - r[2 * n + t[:, 0]])
-        self.rest_prism_rate = 0.5 * np.einsum('td,td->t', ne + nf, self.rest_triangle_normals)
         # each layer's triangles with their own rest shapes (same tangent frames as the epidermis)
         self.layer_triangles, self.layer_rest_2d, self.layer_rest_area = [], [], []
         tri = self.triangles
@@ -491,6 +490,7 @@ class FaceModel:
         self.min_gap_now = self.min_gap * 0.5
         self.has_skull = self.lid_weight < 0.5      # the lids float over the eyeball, not over bone
         self.shown_min_area_ratio = float(ai['shown_min_area_ratio'])
+        self.rounds, self.shown_rounds = int(ai['rounds']), int(ai['shown_rounds'])
         self.x = self.rest.copy()
         self.shown = self.rest.copy()
         self.skull = self.rest_skull.copy()
@@ -730,19 +730,18 @@ class FaceModel:
             self.x = x_new
         return change
 
-    def _project_inversions(self, x_new, ratio=None):
-        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix); `ratio` overrides
-        the configured area limit."""
+    def _project_inversions(self, x_new, shown=False):
+        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix); `shown`: the stricter
+        pass of the surface shown (see _show), with its own area limit and more rounds."""
         n = self.n_surface
         min_ratio, release, sweeps, thickness, max_shear = self.anti_inversion
-        ratio = min_ratio if ratio is None else ratio
+        ratio = self.shown_min_area_ratio if shown else min_ratio
         for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
             _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
                          self.layer_rest_area[layer], ratio, release, sweeps, self.skull_normal_now, self.rest_thickness,
                          thickness if layer == 2 else -1e9, max_shear, n)
-        for _ in range(4):          # prisms and skin triangles until neither needs a fix
-            fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
-                               self.rest_prism_rate, ratio, 10, 0.05, n)
+        for _ in range(self.shown_rounds if shown else self.rounds):   # prisms and skin until neither needs a fix
+            fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.rest_volume, ratio, 10, 0.05, n)
             fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
                                   self.layer_rest_area[0], ratio, release, sweeps, self.skull_normal_now,
                                   self.rest_thickness, -1e9, max_shear, n)
@@ -779,7 +778,7 @@ class FaceModel:
         the iteration the projection moves a folded triangle only just past the looser limit, so solve and
         projection can settle together, and it leaves a few elements folded that this pass clears."""
         np.copyto(self.shown, self.x)
-        self._project_inversions(self.shown, ratio=self.shown_min_area_ratio)
+        self._project_inversions(self.shown, shown=True)
 
     def carried_rest(self):
         """The rest shape of all three layers moved as the skull (jaw included) has moved."""
