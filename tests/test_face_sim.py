@@ -39,10 +39,13 @@ def _check(model):
 
 
 def test_random_activations_stable(model):
+    """2,000 random vectors in video mode (each actuator on with p = .3 at a level from U[0, 1], a new
+    vector every frame), 30 random stills, all zeros, all ones and each actuator alone: finite, bounded
+    displacement, and no inverted element in any of them (docs/face.md, "Folds, session 7")."""
     rng = np.random.default_rng(0)
     model.reset()
     folded = {}
-    for k in range(1500):
+    for k in range(2000):     # video mode: a new random vector every frame
         a = neutral_activation()
         a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
         model.step(a, iterations=2)

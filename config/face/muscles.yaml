@@ -46,7 +46,7 @@ muscles:
   - {name: depressor_labii_inferioris, type: linear, aus: [AU16, AU25], attachment: {landmark: 176, offset: [0.3, 0.0, 0.0], depth: 0.6},
      insertion: {landmark: 181, offset: [0.2, 0.0, 0.0]}, width: 0.9, reach: 0.3, force: 2.8}
   - {name: mentalis, type: linear, aus: [AU17], attachment: {landmark: 18, offset: [-0.3, 0.7, -0.6], depth: 0.6},
-     insertion: {landmark: 199, offset: [-0.4, 0.0, 0.0]}, width: 1.0, reach: 0.4, force: 12.0}
+     insertion: {landmark: 199, offset: [-0.4, 0.0, 0.0]}, width: 1.0, reach: 0.4, force: 8.0}
   - {name: platysma, type: linear, aus: [AU20, AU25], attachment: {landmark: 136, offset: [-0.5, -4.0, -0.5], depth: 0.3},
      insertion: {landmark: 146, offset: [0.0, -0.4, 0.0]}, width: 1.4, reach: 0.15, force: 8.0}
   - {name: orbicularis_oris_peripheralis, type: sphincter, aus: [AU23, AU18], centre: {landmarks: [13, 14], offset: [0.0, 0.0, 0.0]},

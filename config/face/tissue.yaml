@@ -27,7 +27,7 @@ anti_inversion:                # projection after each iteration of a settle, th
   release_ratio: 1.2           # ... until its area is this many times that fraction (a full reset never settles)
   shown_min_area_ratio: 0.25   # the surface shown gets one full pass with this limit (not fed back)
   rounds: 4                    # rounds of prism and skin-triangle fixes after the deeper layers' (stop when clean)
-  shown_rounds: 16             # the same for the surface shown: edge-on mouth-corner triangles need more than 4
+  shown_rounds: 32             # the same for the surface shown: edge-on mouth-corner triangles need more than 4
   sweeps: 60
   min_thickness_ratio: 0.6     # epidermis stays this fraction of its rest depth above the fascia ...
   max_shear_ratio: 0.8         # ... and slides over it by at most this many rest depths
