@@ -38,6 +38,12 @@ def _check(model):
     assert np.abs(x - model.carried_rest()).max() < 3.5
 
 
+def _note_folds(model, folded, key):
+    count = model.inverted_elements()
+    if count:
+        folded[key] = count
+
+
 def test_random_activations_stable(model):
     """2,000 random vectors in video mode (each actuator on with p = .3 at a level from U[0, 1], a new
     vector every frame), 30 random stills, all zeros, all ones and each actuator alone: finite, bounded
@@ -49,8 +55,7 @@ def test_random_activations_stable(model):
         a = neutral_activation()
         a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
         model.step(a, iterations=2)
-        if model.inverted_elements():
-            folded[k] = model.inverted_elements()
+        _note_folds(model, folded, k)
         if k % 50 == 0:
             _check(model)
     for k in range(30):         # random stills, each settled from rest
@@ -59,21 +64,18 @@ def test_random_activations_stable(model):
         model.reset()
         model.settle(a)
         _check(model)
-        if model.inverted_elements():
-            folded[f'still {k}'] = model.inverted_elements()
+        _note_folds(model, folded, f'still {k}')
     for name, a in (('all zero', np.zeros(len(ACTUATOR_NAMES))), ('all one', np.ones(len(ACTUATOR_NAMES)))):
         model.settle(a)
         _check(model)
-        if model.inverted_elements():
-            folded[name] = model.inverted_elements()
+        _note_folds(model, folded, name)
     for j, name in enumerate(ACTUATOR_NAMES):
         a = neutral_activation()
         a[j] = 1.0
         model.reset()
         model.step(a, iterations=30)
         _check(model)
-        if model.inverted_elements():
-            folded[name] = model.inverted_elements()
+        _note_folds(model, folded, name)
     assert not folded, f'inverted elements (frame or vector: count): {folded}'
 
 
