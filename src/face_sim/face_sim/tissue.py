@@ -350,12 +350,13 @@ def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, 
 
 
 @numba.njit(cache=True, nogil=True)
-def _prism_fix(x, prisms, checked, rest_volume, min_ratio, sweeps, max_step, n_surface):
+def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min_ratio, sweeps, max_step, n_surface,
+               along_area):
     """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
-    rest is re-inflated: its epidermis corners move out and its fascia corners in, along the sum of the two
-    triangles' area vectors (rigid translations, so neither triangle changes shape), at most `max_step`.
-    Along that direction the volume grows fastest whatever the tilt; along the reference normal (up to
-    session 6) a prism whose triangles had turned edge-on could not be re-inflated and stayed inside out."""
+    rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
+    reference normal (rigid translations, so neither triangle changes shape), at most `max_step`.  A prism
+    turned too far from that normal for this to help is skipped, or, with `edge_on`, moved the same way
+    along the sum of its two triangles' area vectors, the direction in which its volume grows fastest."""
     fo = 2 * n_surface
     fixes = 0
     for sweep in range(sweeps):
@@ -379,15 +380,20 @@ def _prism_fix(x, prisms, checked, rest_volume, min_ratio, sweeps, max_step, n_s
             target = min_ratio * rest_volume[t]
             if volume >= target:
                 continue
-            # translate the epidermis corners along s and the fascia corners against it: each triangle keeps
-            # its shape, and the volume grows at |s| / 2 per unit of (two-sided) move whatever the tilt
-            norm = np.sqrt(sx * sx + sy * sy + sz * sz)
-            if norm < 1e-12:
-                continue
-            d = min(1.05 * (target - volume) / (0.5 * norm), max_step) / norm
+            if along_area:
+                norm = np.sqrt(sx * sx + sy * sy + sz * sz)
+                if norm < 1e-12:
+                    continue
+                ux, uy, uz, rate = sx / norm, sy / norm, sz / norm, 0.5 * norm
+            else:
+                ux, uy, uz = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
+                rate = 0.5 * (sx * ux + sy * uy + sz * uz)     # volume gained per unit of (two-sided) move
+                if rate < 0.25 * rest_rate[t]:                  # too tilted for a move along the normal to help
+                    continue
+            d = min((target - volume) / rate * 1.05, max_step)    # bounded: a nearly flat prism cannot explode
             for v in (a, b, c):
-                x[v, 0] += d * sx; x[v, 1] += d * sy; x[v, 2] += d * sz
-                x[fo + v, 0] -= d * sx; x[fo + v, 1] -= d * sy; x[fo + v, 2] -= d * sz
+                x[v, 0] += d * ux; x[v, 1] += d * uy; x[v, 2] += d * uz
+                x[fo + v, 0] -= d * ux; x[fo + v, 1] -= d * uy; x[fo + v, 2] -= d * uz
             changed += 1
         fixes += changed
         if changed == 0:
@@ -469,6 +475,11 @@ class FaceModel:
         self.rest_triangle_area = 0.5 * np.linalg.norm(np.cross(rest_skin[self.triangles[:, 1]] - rest_skin[self.triangles[:, 0]],
                                                                 rest_skin[self.triangles[:, 2]] - rest_skin[self.triangles[:, 0]]), axis=1)
         self.rest_thickness = np.linalg.norm(self.rest[:n] - self.rest[2 * n:], axis=1)
+        t = self.triangles
+        r = self.rest
+        ne = np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
+        nf = np.cross(r[2 * n + t[:, 1]] - r[2 * n + t[:, 0]], r[2 * n + t[:, 2]] - r[2 * n + t[:, 0]])
+        self.rest_prism_rate = 0.5 * np.einsum('td,td->t', ne + nf, self.rest_triangle_normals)
         # each layer's triangles with their own rest shapes (same tangent frames as the epidermis)
         self.layer_triangles, self.layer_rest_2d, self.layer_rest_area = [], [], []
         tri = self.triangles
@@ -741,7 +752,8 @@ class FaceModel:
                          self.layer_rest_area[layer], ratio, release, sweeps, self.skull_normal_now, self.rest_thickness,
                          thickness if layer == 2 else -1e9, max_shear, n)
         for _ in range(self.shown_rounds if shown else self.rounds):   # prisms and skin until neither needs a fix
-            fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.rest_volume, ratio, 10, 0.05, n)
+            fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
+                               self.rest_prism_rate, ratio, 10, 0.05, n, shown)
             fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
                                   self.layer_rest_area[0], ratio, release, sweeps, self.skull_normal_now,
                                   self.rest_thickness, -1e9, max_shear, n)
