@@ -38,6 +38,17 @@ def test_transfer_video_writes_every_output(tmp_path, asset):
 
 
 @pytest.mark.slow
+def test_demo_transfers_the_default_video(tmp_path):
+    """The README's second command (`neuroface demo`), cut short."""
+    out = tmp_path / 'demo'
+    result = neuroface('demo', '-o', out, '--max-frames', 6)
+    assert result.returncode == 0, result.stderr[-2000:]
+    summary = json.loads((out / 'summary.json').read_text())
+    assert summary['frames'] == 6 and summary['source_faces'] == 6
+    assert (out / 'side_by_side.mp4').stat().st_size > 1000
+
+
+@pytest.mark.slow
 def test_transfer_of_a_bag_streams_its_frames(tmp_path, asset):
     """A bag input is read twice (AUs, then the transfer), never held whole: same frame count out."""
     bag = tmp_path / 'bag'

@@ -13,5 +13,10 @@ def run(args):
     from neuroface.commands import transfer
     video = asset_path('WolfgangLanger_Pexels.mp4')
     print(f'demo: transferring {video.name} into {args.output}/')
-    return transfer.run(argparse.Namespace(input=str(video), output=args.output, weights=None, size=256,
-                                           max_frames=args.max_frames, no_neck=False))
+    # through transfer's own parser, so that every transfer option has its default here too
+    parser = argparse.ArgumentParser()
+    transfer.add_arguments(parser)
+    options = [str(video), '-o', args.output]
+    if args.max_frames is not None:
+        options += ['--max-frames', str(args.max_frames)]
+    return transfer.run(parser.parse_args(options))
