@@ -38,6 +38,12 @@ def _check(model):
     assert np.abs(x - model.carried_rest()).max() < 3.5
 
 
+def _random_activation(rng):
+    """Each actuator on with probability .3, at a level from U[0, 1] (as benchmarks/face_stability.py)."""
+    n = len(ACTUATOR_NAMES)
+    return rng.uniform(0, 1, n) * (rng.uniform(size=n) < 0.3)
+
+
 def _note_folds(model, folded, key):
     count = model.inverted_elements()
     if count:
@@ -52,15 +58,13 @@ def test_random_activations_stable(model):
     model.reset()
     folded = {}
     for k in range(2000):     # video mode: a new random vector every frame
-        a = neutral_activation()
-        a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
+        a = _random_activation(rng)
         model.step(a, iterations=2)
         _note_folds(model, folded, k)
         if k % 50 == 0:
             _check(model)
     for k in range(30):         # random stills, each settled from rest
-        a = neutral_activation()
-        a[:] = rng.uniform(0, 1, len(a)) * (rng.uniform(size=len(a)) < 0.3)
+        a = _random_activation(rng)
         model.reset()
         model.settle(a)
         _check(model)
@@ -241,4 +245,3 @@ def test_muscles_serving_an_au_raise_it(extracted, au):
     muscles = _au_muscles()[au]
     rise = [aus(activation_from_dict({m: level for m in muscles}))[au] - neutral[au] for level in (0.25, 1.0)]
     assert rise[1] > 0.1 and rise[1] > rise[0], (au, muscles, rise)
-

@@ -36,7 +36,6 @@ def test_transfer_video_writes_every_output(tmp_path, asset):
     assert (out / 'au_curves.png').stat().st_size > 1000
 
 
-
 @pytest.mark.slow
 def test_demo_transfers_the_default_video(tmp_path):
     """The README's second command (`neuroface demo`), cut short."""

@@ -22,7 +22,7 @@ def extract_rows(input_spec, face='largest', max_frames=None, progress=True, neu
     from face_perception.extractor import AUExtractor, neutral_from_image
     from face_perception.frame_sources import is_still_input, open_source
     from face_perception.openface_csv import result_row
-    neutral = neutral_from_image(neutral_image, '--neutral') if neutral_image else None
+    neutral = neutral_from_image(neutral_image, '--neutral')
     source = open_source(input_spec)
     total = getattr(source, 'frame_count', None) or len(getattr(source, 'paths', [])) or None
     mode = 'image' if is_still_input(input_spec) else 'video'

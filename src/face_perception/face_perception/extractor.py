@@ -127,8 +127,11 @@ def neutral_features(rgb, source='the neutral image', model_path=None):
 
 
 def neutral_from_image(image_path, what='neutral image'):
-    """`neutral_features` of a neutral photo file; errors name `what` and the file."""
+    """`neutral_features` of a neutral photo file (None for no path: '' or None); errors name `what` and
+    the file."""
     from pathlib import Path
+    if not image_path:
+        return None
     from face_perception.frame_sources import IMAGE_SUFFIXES, FrameSourceError, open_source
     path = Path(image_path)
     if path.is_dir() or path.suffix.lower() not in IMAGE_SUFFIXES:

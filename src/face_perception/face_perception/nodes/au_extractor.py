@@ -33,7 +33,7 @@ class AUExtractorNode(Node):
         if selection not in FACE_SELECTIONS:
             raise ValueError(f'parameter face_selection must be one of {FACE_SELECTIONS}, got {selection!r}')
         neutral_image = self.get_parameter('neutral_image').value
-        neutral = neutral_from_image(neutral_image, 'parameter neutral_image') if neutral_image else None
+        neutral = neutral_from_image(neutral_image, 'parameter neutral_image')
         self.extractor = AUExtractor(running_mode='video', face_selection=selection, neutral=neutral)
         self.normalizer = (OnlineAUNormalizer(len(AU_NAMES), self.get_parameter('normalize_warmup_frames').value)
                            if self.get_parameter('normalize').value else None)

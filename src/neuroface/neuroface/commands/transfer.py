@@ -42,7 +42,7 @@ def run(args):
     from neuroface.transfer import SideBySideWriter, Transfer, write_outputs
     seconds = {}
     started = time.perf_counter()
-    neutral = neutral_from_image(args.neutral, '--neutral') if args.neutral else None
+    neutral = neutral_from_image(args.neutral, '--neutral')
     frames, fps, still = open_frames(args.input, args.max_frames)
     with AUExtractor(running_mode='image' if still else 'video', neutral=neutral) as extractor:
         source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames())]
