@@ -196,9 +196,6 @@ def test_skin_stays_out_of_the_eyeball(model):
 SIGNATURES = {'joy': ['AU06', 'AU12'], 'surprise': ['AU01', 'AU02', 'AU05', 'AU26'],
               'anger': ['AU04', 'AU07', 'AU23'], 'sadness': ['AU01', 'AU04', 'AU15'],
               'disgust': ['AU09', 'AU10', 'AU15'], 'fear': ['AU01', 'AU02', 'AU04', 'AU05', 'AU20', 'AU26']}
-SHORT_OF_SIGNATURE = {    # benchmarks/face_consistency.py, docs/face.md
-    'fear': 'AU04 rises ~0.03 (mean over pixel shifts): the corrugator that draws the brows together also pulls '
-            'the outer brow down against AU02'}
 
 
 @pytest.fixture(scope='module')
@@ -220,9 +217,7 @@ def extracted(model):
     return aus, aus(neutral_activation())
 
 
-@pytest.mark.parametrize('expression', [
-    pytest.param(name, marks=pytest.mark.xfail(reason=SHORT_OF_SIGNATURE[name], strict=False))
-    if name in SHORT_OF_SIGNATURE else name for name in SIGNATURES])
+@pytest.mark.parametrize('expression', list(SIGNATURES))
 def test_expression_presets_show_facs_signature(extracted, expression):
     from face_sim.expressions import expression_activation
     aus, neutral = extracted
