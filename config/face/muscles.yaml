@@ -12,7 +12,7 @@ muscles:
   - {name: frontalis_medialis, type: linear, aus: [AU01], attachment: {landmark: 109, offset: [0.3, 3.0, -1.5], depth: 0.6},
      insertion: {landmark: 107, offset: [0.0, 0.0, 0.0]}, width: 1.3, reach: 0.15, force: 2.4}
   - {name: frontalis_lateralis, type: linear, aus: [AU02], attachment: {landmark: 67, offset: [-0.6, 3.0, -1.8], depth: 0.6},
-     insertion: {landmark: 105, offset: [-0.6, 0.0, -0.2]}, width: 1.4, reach: 0.15, force: 6.5}
+     insertion: {landmark: 105, offset: [-0.6, 0.0, -0.2]}, width: 1.4, reach: 0.15, force: 7.0}
   - {name: corrugator_supercilii, type: linear, aus: [AU04], attachment: {landmark: 168, offset: [-0.5, 0.6, -0.6], depth: 0.6},
      insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 9.0}
   - {name: depressor_supercilii, type: linear, aus: [AU04], attachment: {landmark: 6, offset: [-0.7, -1.0, -0.5], depth: 0.5},
