@@ -101,6 +101,27 @@ def test_no_inverted_elements_all_one(model):
     assert model.inverted_elements() == 0
 
 
+def test_video_frames_hold_still_and_let_go(model):
+    """At a constant activation in video mode the surface shown holds still, even where the shown pass
+    reshapes a compressed region (the nostrils under the alar levator: 3 mm jumps from frame to frame
+    when the pass started from the bare state each frame); back at neutral its correction fades, so the
+    face comes back to the pass of its own state (docs/face.md, "Video-mode jitter, session 8")."""
+    model.reset()
+    llsan = activation_from_dict({'levator_labii_superioris_alaeque_nasi': 1.0})
+    seen = []
+    for frame in range(130):
+        model.step(llsan)
+        if frame >= 100:
+            seen.append(model.landmarks().copy())
+    moves = np.linalg.norm(np.diff(seen, axis=0), axis=2).max(axis=1)
+    assert np.median(moves) < 0.05, np.median(moves)
+    for _ in range(60):
+        model.step(neutral_activation())
+    own = model.x.copy()
+    model._project_inversions(own, shown=True)
+    assert np.abs(model.skin - own[:model.n_surface]).max() < 0.02
+
+
 def test_inversion_count_follows_the_jaw(model):
     """All layers moved with the fully open jaw as its skull nodes are count no inversion (the un-carried
     rest normals would count the lower lip); one triangle folded over its edge counts one.  (With slide

@@ -28,6 +28,9 @@ anti_inversion:                # projection after each iteration of a settle, th
   shown_min_area_ratio: 0.25   # the surface shown gets one full pass with this limit (not fed back)
   rounds: 4                    # rounds of prism and skin-triangle fixes after the deeper layers' (stop when clean)
   shown_rounds: 32             # the same for the surface shown: edge-on mouth-corner triangles need more than 4
+  shown_carry: 0.95            # video frames: the shown pass starts from the state + this x the last frame's
+                               # correction (where the state is near the limit); 0 starts from the bare state
+  shown_carry_band: 0.5        # ... kept in full where an element is at the limit, faded out by (1 + band) x it
   sweeps: 60
   min_thickness_ratio: 0.6     # epidermis stays this fraction of its rest depth above the fascia ...
   max_shear_ratio: 0.8         # ... and slides over it by at most this many rest depths

@@ -401,6 +401,42 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min
     return fixes
 
 
+@numba.njit(cache=True, nogil=True)
+def _node_limit_ratio(x, triangles, n_layers, reference_normal, layer_rest_area, prisms, checked, rest_volume,
+                      limit, n_surface):
+    """Per surface node, the smallest ratio over the elements it belongs to (a triangle in any layer, its
+    prism) of that element's signed area or volume to `limit` x rest: below 1, the shown pass must fix it."""
+    ratio = np.full(n_surface, np.inf)
+    fo = 2 * n_surface
+    for t in range(len(triangles)):
+        a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+        nx, ny, nz = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
+        for layer in range(n_layers):
+            o = layer * n_surface
+            e1x, e1y, e1z = x[o + b, 0] - x[o + a, 0], x[o + b, 1] - x[o + a, 1], x[o + b, 2] - x[o + a, 2]
+            e2x, e2y, e2z = x[o + c, 0] - x[o + a, 0], x[o + c, 1] - x[o + a, 1], x[o + c, 2] - x[o + a, 2]
+            area = 0.5 * ((e1y * e2z - e1z * e2y) * nx + (e1z * e2x - e1x * e2z) * ny + (e1x * e2y - e1y * e2x) * nz)
+            r = area / (limit * layer_rest_area[layer, t])
+            for v in (a, b, c):
+                if r < ratio[v]:
+                    ratio[v] = r
+        if checked[t]:      # the prism's volume, as in _prism_fix
+            a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
+            volume = 0.0
+            for d in range(3):
+                d1, d2 = (d + 1) % 3, (d + 2) % 3
+                s = ((x[b, d1] - x[a, d1]) * (x[c, d2] - x[a, d2]) - (x[b, d2] - x[a, d2]) * (x[c, d1] - x[a, d1])
+                     + (x[fo + b, d1] - x[fo + a, d1]) * (x[fo + c, d2] - x[fo + a, d2])
+                     - (x[fo + b, d2] - x[fo + a, d2]) * (x[fo + c, d1] - x[fo + a, d1]))
+                h = (x[a, d] + x[b, d] + x[c, d] - x[fo + a, d] - x[fo + b, d] - x[fo + c, d]) / 3.0
+                volume += s * h
+            r = 0.25 * volume / (limit * rest_volume[t])
+            for v in (a, b, c):
+                if r < ratio[v]:
+                    ratio[v] = r
+    return ratio
+
+
 def _smoothstep(t):
     t = np.clip(t, 0.0, 1.0)
     return t * t * (3 - 2 * t)
@@ -502,6 +538,13 @@ class FaceModel:
         self.has_skull = self.lid_weight < 0.5      # the lids float over the eyeball, not over bone
         self.shown_min_area_ratio = float(ai['shown_min_area_ratio'])
         self.rounds, self.shown_rounds = int(ai['rounds']), int(ai['shown_rounds'])
+        self.shown_carry, self.shown_carry_band = float(ai['shown_carry']), float(ai['shown_carry_band'])
+        if not 0.0 <= self.shown_carry <= 1.0:
+            raise ValueError(f'face/tissue.yaml: anti_inversion.shown_carry must be in [0, 1], got {self.shown_carry}')
+        if not self.shown_carry_band > 0.0:
+            raise ValueError(f'face/tissue.yaml: anti_inversion.shown_carry_band must be > 0, got {self.shown_carry_band}')
+        self._layer_rest_area = np.ascontiguousarray(np.stack(self.layer_rest_area))
+        self._shown_offset = None
         self.x = self.rest.copy()
         self.shown = self.rest.copy()
         self.skull = self.rest_skull.copy()
@@ -766,7 +809,7 @@ class FaceModel:
         self._set_skull(activation)
         self._iterate(activation, iterations or self.iterations_per_frame, rho=self.chebyshev_rho_step,
                       project_every=False)
-        self._show()
+        self._show(carry=True)
         self.last_activation = activation
         return self.skin
 
@@ -784,13 +827,26 @@ class FaceModel:
         self.last_activation = activation
         return self.skin
 
-    def _show(self):
+    def _show(self, carry=False):
         """The surface shown (rendered, read for landmarks) is the solver state after one more
         anti-inversion pass with the stricter `shown_min_area_ratio`.  That pass is not fed back: inside
         the iteration the projection moves a folded triangle only just past the looser limit, so solve and
-        projection can settle together, and it leaves a few elements folded that this pass clears."""
+        projection can settle together, and it leaves a few elements folded that this pass clears.
+
+        `carry` (video frames): the pass starts from the state plus `shown_carry` x the previous frame's
+        correction, kept only at nodes whose elements the state itself brings within `shown_carry_band`
+        of the limit.  Started from the bare state, the pass can settle a compressed region in either of
+        two ways, so a state that moves by 0.1 mm made the shown nostrils jump by 3 mm from frame to frame;
+        where the state no longer needs it the correction fades (to <0.01 cm within 60 frames)."""
         np.copyto(self.shown, self.x)
+        if carry and self._shown_offset is not None:
+            ratio = _node_limit_ratio(self.x, self.triangles, 3, self.reference_normals, self._layer_rest_area,
+                                      self.prisms, self.checked_prisms, self.rest_volume, self.shown_min_area_ratio,
+                                      self.n_surface)
+            keep = 1.0 - _smoothstep((ratio - 1.0) / self.shown_carry_band)
+            self.shown += (self.shown_carry * np.tile(keep, 3))[:, None] * self._shown_offset
         self._project_inversions(self.shown, shown=True)
+        self._shown_offset = self.shown - self.x
 
     def carried_rest(self):
         """The rest shape of all three layers moved as the skull (jaw included) has moved."""
@@ -799,6 +855,7 @@ class FaceModel:
     def reset(self):
         self.x = self.rest.copy()
         np.copyto(self.shown, self.rest)
+        self._shown_offset = None
         self._set_skull(np.r_[np.zeros(N_MUSCLES), 0.0, 0.5, 0.5])
 
     def _check(self, activation):
