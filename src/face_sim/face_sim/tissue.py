@@ -355,7 +355,7 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min
     """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
     rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
     reference normal (rigid translations, so neither triangle changes shape), at most `max_step`.  A prism
-    turned too far from that normal for this to help is skipped, or, with `edge_on`, moved the same way
+    turned too far from that normal for this to help is skipped, or, with `along_area`, moved the same way
     along the sum of its two triangles' area vectors, the direction in which its volume grows fastest."""
     fo = 2 * n_surface
     fixes = 0
