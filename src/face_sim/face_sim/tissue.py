@@ -402,16 +402,16 @@ def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min
 
 
 @numba.njit(cache=True, nogil=True)
-def _node_limit_ratio(x, triangles, n_layers, reference_normal, layer_rest_area, prisms, checked, rest_volume,
-                      limit, n_surface):
-    """Per surface node, the smallest ratio over the elements it belongs to (a triangle in any layer, its
-    prism) of that element's signed area or volume to `limit` x rest: below 1, the shown pass must fix it."""
+def _node_limit_ratio(x, triangles, reference_normal, layer_rest_area, checked, rest_volume, limit, n_surface):
+    """Per surface node, the smallest ratio over the elements it belongs to (its triangle in each of the
+    three layers, and the prism a checked triangle spans) of that element's signed area or volume to
+    `limit` x rest: below 1, the shown pass must fix it."""
     ratio = np.full(n_surface, np.inf)
     fo = 2 * n_surface
     for t in range(len(triangles)):
         a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         nx, ny, nz = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-        for layer in range(n_layers):
+        for layer in range(3):
             o = layer * n_surface
             e1x, e1y, e1z = x[o + b, 0] - x[o + a, 0], x[o + b, 1] - x[o + a, 1], x[o + b, 2] - x[o + a, 2]
             e2x, e2y, e2z = x[o + c, 0] - x[o + a, 0], x[o + c, 1] - x[o + a, 1], x[o + c, 2] - x[o + a, 2]
@@ -421,7 +421,6 @@ def _node_limit_ratio(x, triangles, n_layers, reference_normal, layer_rest_area,
                 if r < ratio[v]:
                     ratio[v] = r
         if checked[t]:      # the prism's volume, as in _prism_fix
-            a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
             volume = 0.0
             for d in range(3):
                 d1, d2 = (d + 1) % 3, (d + 2) % 3
@@ -840,9 +839,8 @@ class FaceModel:
         where the state no longer needs it the correction fades (to <0.01 cm within 60 frames)."""
         np.copyto(self.shown, self.x)
         if carry and self._shown_offset is not None:
-            ratio = _node_limit_ratio(self.x, self.triangles, 3, self.reference_normals, self._layer_rest_area,
-                                      self.prisms, self.checked_prisms, self.rest_volume, self.shown_min_area_ratio,
-                                      self.n_surface)
+            ratio = _node_limit_ratio(self.x, self.prisms, self.reference_normals, self._layer_rest_area,
+                                      self.checked_prisms, self.rest_volume, self.shown_min_area_ratio, self.n_surface)
             keep = 1.0 - _smoothstep((ratio - 1.0) / self.shown_carry_band)
             self.shown += (self.shown_carry * np.tile(keep, 3))[:, None] * self._shown_offset
         self._project_inversions(self.shown, shown=True)
