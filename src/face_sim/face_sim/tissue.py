@@ -528,6 +528,7 @@ class FaceModel:
             self.layer_triangles.append(np.ascontiguousarray(tri + layer * n))
             self.layer_rest_2d.append(np.ascontiguousarray(np.stack([np.einsum('tkd,td->tk', e3, t1), np.einsum('tkd,td->tk', e3, t2)], axis=2)))
             self.layer_rest_area.append(0.5 * np.einsum('td,td->t', np.cross(e3[:, 0], -e3[:, 2]), nrm))
+        self.layer_rest_area = np.stack(self.layer_rest_area)     # layers x triangles
         share = np.asarray(cfg['muscle_layer_share'], dtype=np.float64)
         self.muscle_layer_share = share / share.sum()
         self.iterations_per_frame = int(cfg['solver']['iterations_per_frame'])
@@ -542,7 +543,6 @@ class FaceModel:
             raise ValueError(f'face/tissue.yaml: anti_inversion.shown_carry must be in [0, 1], got {self.shown_carry}')
         if not self.shown_carry_band > 0.0:
             raise ValueError(f'face/tissue.yaml: anti_inversion.shown_carry_band must be > 0, got {self.shown_carry_band}')
-        self._layer_rest_area = np.ascontiguousarray(np.stack(self.layer_rest_area))
         self._shown_offset = None
         self.x = self.rest.copy()
         self.shown = self.rest.copy()
@@ -839,7 +839,7 @@ class FaceModel:
         where the state no longer needs it the correction fades (to <0.01 cm within 60 frames)."""
         np.copyto(self.shown, self.x)
         if carry and self._shown_offset is not None:
-            ratio = _node_limit_ratio(self.x, self.prisms, self.reference_normals, self._layer_rest_area,
+            ratio = _node_limit_ratio(self.x, self.prisms, self.reference_normals, self.layer_rest_area,
                                       self.checked_prisms, self.rest_volume, self.shown_min_area_ratio, self.n_surface)
             keep = 1.0 - _smoothstep((ratio - 1.0) / self.shown_carry_band)
             self.shown += (self.shown_carry * np.tile(keep, 3))[:, None] * self._shown_offset
