@@ -25,8 +25,12 @@ GRAPH_NODES = [
 
 
 def graph_node(package, executable):
+    # No `name=`: launch_ros turns it into `-r __node:=<name>`, which renames every node in the process.
+    # The simulator composes reflex_controller into its own process, so a name would make the reflex
+    # controller a second /simulator that reads none of its own parameters. Each executable names its
+    # node(s) itself (node name = executable name).
     return Node(
-        package=package, executable=executable, name=executable, output='screen',
+        package=package, executable=executable, output='screen',
         parameters=[PathJoinSubstitution([LaunchConfiguration('config_dir'), f'{executable}.yaml']),
                     {'use_sim_time': ParameterValue(LaunchConfiguration('use_sim_time'), value_type=bool)}])
 

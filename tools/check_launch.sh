@@ -1,20 +1,17 @@
 #!/usr/bin/env bash
-# Check launch/*.launch.py with ROS 2's real launch (`ros2 launch`, from the ros2/launch, launch_ros
-# and ros2cli sources installed into .venv as docs/launch_check.md describes; not run in CI):
+# Check launch/*.launch.py with ROS 2's real launch (`ros2 launch`, installed into .venv by
+# ../shared/ros2/install-launch.sh .venv; CI runs the launch tests in tests/launch instead):
 # load and print every launch file, check config/ros/*.yaml, then start the graph under loopback
 # isolation with a probe counting frames and AUs, stop it with SIGINT and look for leftovers.
-# Usage: tools/check_launch.sh [LOG_DIR]   (env EXTRA_PREFIX: where composition_interfaces is installed)
+# Usage: tools/check_launch.sh [LOG_DIR]
 set -uo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
 LOG_DIR="${1:-/tmp/neuroface-launch-check}"
-EXTRA_PREFIX="${EXTRA_PREFIX:-/work/ros2build/install}"
 
 if [ -z "${NEUROFACE_LAUNCH_CHECK_ISOLATED:-}" ]; then
   source .venv/bin/activate
-  export AMENT_PREFIX_PATH="$EXTRA_PREFIX:$AMENT_PREFIX_PATH"
-  export PYTHONPATH="$EXTRA_PREFIX/lib/python3.11/site-packages${PYTHONPATH:+:$PYTHONPATH}"
-  export LD_LIBRARY_PATH="$EXTRA_PREFIX/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+  [ -f .venv/bin/ros2-launch-env.sh ] && source .venv/bin/ros2-launch-env.sh
   export NEUROFACE_LAUNCH_CHECK_ISOLATED=1
   exec tools/ros-isolated "$ROOT/tools/check_launch.sh" "$@"
 fi

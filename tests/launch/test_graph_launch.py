@@ -2,24 +2,24 @@
 video with a 2 s no-face stretch, au_extractor killed mid-run and restarted, nothing left behind),
 started by ROS 2's launch, judged by the same checks (tests/graph_checks.py).
 
-    tests/launch/run_launch_tests.sh            # launch_test under tools/ros-isolated (docs/launch_check.md)
+    ./test.sh -k graph_launch     or     tests/launch/run_launch_tests.sh tests/launch/test_graph_launch.py
 """
-import pytest
+import sys
+from pathlib import Path
 
-pytest.importorskip('launch_testing', reason='launch_testing (ROS 2) not installed: the launch tests run only where '
-                    'ROS 2 launch is available; see docs/launch_check.md')
-pytest.importorskip('launch_ros.actions', reason='launch_ros not importable (it needs composition_interfaces built '
-                    'and on PYTHONPATH): run tests/launch/run_launch_tests.sh; see docs/launch_check.md')
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import launch_helpers  # noqa: E402
+
+launch_helpers.require_launch()
 
 import atexit  # noqa: E402
 import os  # noqa: E402
+import pytest  # noqa: E402
 import shutil  # noqa: E402
 import signal  # noqa: E402
-import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 import unittest  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 import launch  # noqa: E402
 import launch_testing  # noqa: E402
