@@ -58,6 +58,26 @@ def typestore():
     return get_typestore(Stores.ROS2_KILTED)
 
 
+def register_installed_package(store, msgtype):
+    """Add every message of `msgtype`'s package to `store` from its .msg files under an AMENT_PREFIX_PATH
+    prefix (share/<package>/msg, as colcon and a ROS distribution install them). True if msgtype is then known."""
+    import os
+    from pathlib import Path
+    from rosbags.typesys import get_types_from_msg
+    package = msgtype.split('/')[0]
+    for prefix in filter(None, os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)):
+        folder = Path(prefix) / 'share' / package / 'msg'
+        if not folder.is_dir():
+            continue
+        types = {}
+        for path in sorted(folder.glob('*.msg')):
+            types.update(get_types_from_msg(path.read_text(), f'{package}/msg/{path.stem}'))
+        store.register(types)
+        if msgtype in store.types:
+            return True
+    return False
+
+
 def sensor_data_qos():
     """The QoS a camera driver offers (rclpy's qos_profile_sensor_data), in rosbags' terms."""
     from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
@@ -100,9 +120,11 @@ class BagWriter:
         self._connections = {}
 
     def add_topic(self, topic, msgtype, offered_qos=(), msgdef=None, rihs01=None):
-        """Register a topic; the definition comes from the Kilted typestore unless msgdef+rihs01 are given."""
-        if msgdef is None and msgtype not in self.store.types:
-            raise BagError(f'{self.path}: message type {msgtype} of {topic} is not in the Kilted typestore')
+        """Register a topic; the definition comes from the Kilted typestore, else from the message package's
+        installed .msg files (e.g. hri_msgs), unless msgdef+rihs01 are given."""
+        if msgdef is None and msgtype not in self.store.types and not register_installed_package(self.store, msgtype):
+            raise BagError(f'{self.path}: message type {msgtype} of {topic} is neither in the Kilted typestore '
+                           'nor installed (share/<package>/msg on AMENT_PREFIX_PATH)')
         self._connections[topic] = self._writer.add_connection(
             topic, msgtype, typestore=self.store, msgdef=msgdef, rihs01=rihs01,
             offered_qos_profiles=list(offered_qos))
