@@ -40,13 +40,13 @@ class NodeProcesses:
         self.log_dir = log_dir
         self.processes = []
 
-    def start(self, executable, *ros_args, params=None):
+    def start(self, executable, *ros_args, params=None, env=None):
         command = [str(Path(sys.executable).parent / executable), '--ros-args']
         for key, value in (params or {}).items():
             command += ['-p', f'{key}:={value}']
         command += list(ros_args)
         log = open(self.log_dir / f'{executable}-{len(self.processes)}.log', 'w')
-        process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True, env=env)
         process.log_path = log.name
         self.processes.append(process)
         return process
