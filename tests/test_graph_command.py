@@ -74,3 +74,53 @@ def graph_children():
             except OSError:
                 pass
     return found
+
+
+def test_graph_source_takes_what_video_source_takes(tmp_path, asset):
+    """--source: a video, an image folder or one image, as video_source; a clear error otherwise
+    (it refused a folder: 'no such video file')."""
+    import shutil
+    from neuroface.commands.graph import source_node
+    folder = tmp_path / 'stills'
+    folder.mkdir()
+    shutil.copy(asset('happy.jpg'), folder / 'a.jpg')
+    for spec in (folder, asset('happy.jpg'), asset('single_face.mp4')):
+        package, executable, _, params_file, overrides = source_node(str(spec), loop=True)
+        assert (executable, params_file, overrides) == ('video_source', 'video_source.yaml',
+                                                        {'source': str(spec), 'loop': True})
+    assert source_node('camera:0', loop=False)[3] == 'camera.yaml'
+    (tmp_path / 'empty').mkdir()
+    with pytest.raises(FileNotFoundError, match='folder holds no images'):
+        source_node(str(tmp_path / 'empty'), loop=False)
+    with pytest.raises(FileNotFoundError, match='no such file or folder'):
+        source_node(str(tmp_path / 'nowhere.mp4'), loop=False)
+
+
+def test_graph_command_on_an_image_folder(ros_node, tmp_path, asset):
+    import shutil
+    folder = tmp_path / 'stills'
+    folder.mkdir()
+    for name in ('happy.jpg', 'surprise.jpg'):
+        shutil.copy(asset(name), folder / name)
+    found, renders = [], []
+    ros_node.create_subscription(
+        JointState, 'face/action_units',
+        lambda m: found.append(dict(zip(m.name, m.position))['success'] > 0.5), 10)
+    ros_node.create_subscription(Image, 'face/image', renders.append, 10)
+    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', str(folder), '--loop',
+                              '--duration', '60'], start_new_session=True,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        assert ros_node.spin_until(lambda: sum(found) >= 3 and len(renders) >= 3, timeout=50), \
+            f'{sum(found)} frames with a face, {len(renders)} renders'
+    finally:
+        os.killpg(graph.pid, signal.SIGINT)
+        try:
+            output, _ = graph.communicate(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(graph.pid, signal.SIGKILL)
+            for pid in graph_children():
+                os.kill(pid, signal.SIGKILL)
+            output, _ = graph.communicate()
+    assert graph.returncode == 0, output[-2000:]
+    assert not graph_children(), 'node processes left behind by neuroface graph'

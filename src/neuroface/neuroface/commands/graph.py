@@ -22,7 +22,8 @@ NODES = [  # (package, executable, node name, params file in config/ros)
 
 
 def add_arguments(parser):
-    parser.add_argument('--source', required=True, help='video file, camera:N, or bag:DIR')
+    parser.add_argument('--source', required=True,
+                        help='video file, image folder, image, camera:N (or N), or bag:DIR')
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument('--processes', action='store_true', help='one process per node (the default)')
     mode.add_argument('--one-process', action='store_true',
@@ -39,10 +40,16 @@ def source_node(spec, loop):
         if not path.exists():
             raise FileNotFoundError(f'--source {spec}: no bag at {path}')
         return ('face_perception', 'bag_replay', 'bag_replay', 'bag_replay.yaml', {'bag': str(path), 'loop': loop})
-    if not spec.startswith('camera:') and not spec.isdigit() and not Path(spec).is_file():
-        raise FileNotFoundError(f'--source {spec}: no such video file (or use camera:N / bag:DIR)')
-    return ('face_perception', 'video_source', 'video_source', 'video_source.yaml' if not spec.startswith('camera') and
-            not spec.isdigit() else 'camera.yaml', {'source': spec, 'loop': loop})
+    camera = spec.startswith('camera:') or spec.isdigit()
+    if not camera:  # what video_source would open: a video, an image folder or one image
+        from face_perception.frame_sources import FrameSourceError, open_source
+        try:
+            open_source(spec)
+        except FrameSourceError as error:
+            raise FileNotFoundError(f'--source {spec}: {error} (expected a video file, image folder, image, '
+                                    'camera:N or bag:DIR)') from error
+    return ('face_perception', 'video_source', 'video_source', 'camera.yaml' if camera else 'video_source.yaml',
+            {'source': spec, 'loop': loop})
 
 
 def parameters_file(source, use_sim_time):
