@@ -34,6 +34,21 @@ def test_transfer_video_writes_every_output(tmp_path, asset):
     header = (out / 'activations.csv').read_text().splitlines()[0].split(',')
     assert 'zygomaticus_major_L' in header and 'jaw_rotation' in header and 'head_yaw' in header
     assert (out / 'au_curves.png').stat().st_size > 1000
+    # the render alone at its full resolution
+    assert summary['avatar'] == str(out / 'avatar.mp4') and not (out / 'avatar.part.mp4').exists()
+    avatar = cv2.VideoCapture(str(out / 'avatar.mp4'))
+    assert int(avatar.get(cv2.CAP_PROP_FRAME_COUNT)) == 24
+    ok, frame = avatar.read()
+    assert ok and frame.shape[:2] == (256, 256)
+    assert face_height_fraction(frame[:, :, ::-1]) >= 0.5
+
+
+def face_height_fraction(rgb):
+    """Fraction of the image's rows in which the face (anything not the plain background) appears."""
+    from face_sim.renderer import load_render_config
+    background = 255 * np.asarray(load_render_config()['background'])
+    rows = np.nonzero((np.abs(rgb.astype(float) - background).max(axis=2) > 25).any(axis=1))[0]
+    return (rows.max() - rows.min() + 1) / rgb.shape[0] if len(rows) else 0.0
 
 
 @pytest.mark.slow
@@ -71,6 +86,8 @@ def test_transfer_stills_writes_a_grid(tmp_path, asset):
     assert result.returncode == 0, result.stderr[-2000:]
     grid = cv2.imread(str(tmp_path / 'out' / 'side_by_side.png'))
     assert grid is not None and grid.shape[0] >= 2 * 300
+    avatars = cv2.imread(str(tmp_path / 'out' / 'avatar.png'))
+    assert avatars is not None and avatars.shape[:2] == (256, 2 * 256)
     rows = read_openface_csv(tmp_path / 'out' / 'transferred_aus.csv')
     assert [r['success'] for r in rows] == [True, True]
 

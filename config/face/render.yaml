@@ -1,13 +1,20 @@
 # Camera, lighting and materials of the face renderer (cm, head frame: x subject's left, y up, z forward).
 camera:
   yfov_deg: 30.0
-  distance_cm: 60.0          # face ~55% of the image height
+  distance_cm: 60.0          # face ~55-60% of the image height
   target: [0.0, -0.5, 0.0]
 lighting:                    # baked per vertex (Lambert) into the colours of pyrender's FLAT shader
   gain: 0.25                 # light intensity -> colour scale
   ambient: [0.35, 0.35, 0.35]
   key:  {direction: [-0.3, -0.35, -1.0], intensity: 2.6, color: [1.0, 0.97, 0.92]}
   fill: {direction: [0.6, 0.1, -0.8], intensity: 1.0, color: [0.9, 0.95, 1.0]}
+folds:                       # darkening where the skin folds (the mesh is too coarse for wrinkle geometry):
+  compression_gain: 2.0      # per unit of vertex-area loss beyond the dead zone (0.05 = 5 % smaller than rest)
+  compression_dead_zone: 0.05
+  crease_gain: 8.0           # per cm of concavity beyond rest (neighbours' mean above the vertex) ...
+  crease_dead_zone_cm: 0.005 # ... beyond this
+  smoothing_passes: 2        # neighbour averaging of the darkening (the raw field shows the mesh's triangles)
+  max_darkening: 0.45        # soft limit (tanh) of the fraction of light taken away
 background: [0.55, 0.6, 0.65]
 texture:
   size: 512

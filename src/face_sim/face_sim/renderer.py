@@ -5,6 +5,10 @@ Fast path (DESIGN.md section 6): pyrender's FLAT (unlit) shader, Lambert lightin
 lights baked into per-vertex colours on the CPU (texture x colour in the shader), single-sample
 framebuffer (pyrender hard-codes 4x MSAA) and a colour-only read-back.
 
+Folds: a mesh of ~1,800 nodes is too coarse to carry wrinkles as geometry, so the colours are darkened
+where the epidermis is compressed (vertex area below rest) or creased (more concave than at rest),
+smoothed over the mesh (config `folds`): nasolabial folds, crow's feet, glabella lines, a wrinkled nose.
+
     renderer = FaceRenderer(256, 256)
     rgb = renderer.render(skin_vertices, head_rotation=R, jaw_pose=(R_jaw, t_jaw))   # H x W x 3 uint8
 """
@@ -145,6 +149,7 @@ class FaceRenderer:
         rows = self.triangles.T.ravel()
         self._incidence = sp.csr_matrix((np.ones(len(rows)), (rows, np.tile(np.arange(len(self.triangles)), 3))),
                                         shape=(n_vertices, len(self.triangles)))
+        self._build_folds(cfg['folds'])
         self._face_primitive = pyrender.Primitive(
             positions=surface.vertices.astype(np.float32), texcoord_0=self._uv,
             color_0=self._vertex_colours(surface.normals).astype(np.float32),
@@ -224,6 +229,49 @@ class FaceRenderer:
         self._interleaved[:, 3:5] = self._uv
         self._interleaved[:, 8] = 1.0
 
+    def _build_folds(self, cfg):
+        """Rest vertex areas and rest concavity, and the edge adjacency the fold darkening is smoothed over."""
+        import scipy.sparse as sp
+        edges = self.model.edges
+        n = len(self._uv)
+        self._fold = {key: float(cfg[key]) for key in ('compression_gain', 'compression_dead_zone', 'crease_gain',
+                                                       'crease_dead_zone_cm', 'max_darkening')}
+        self._fold_passes = int(cfg['smoothing_passes'])
+        if self._fold['max_darkening'] < 0 or self._fold['max_darkening'] >= 1 or self._fold_passes < 0:
+            raise ValueError('face/render.yaml: folds.max_darkening must be in [0, 1) and smoothing_passes >= 0')
+        ones = np.ones(2 * len(edges))
+        adjacency = sp.csr_matrix((ones, (np.r_[edges[:, 0], edges[:, 1]], np.r_[edges[:, 1], edges[:, 0]])), shape=(n, n))
+        self._neighbour_mean = sp.diags(1.0 / np.maximum(np.asarray(adjacency.sum(axis=1)).ravel(), 1)) @ adjacency
+        rest = self.model.rest_skin
+        self._rest_area = self._vertex_area(rest)
+        self._rest_concavity = self._concavity(rest, self._normals(rest))
+
+    def _normals(self, vertices):
+        t = self.triangles
+        normals = self._incidence @ np.cross(vertices[t[:, 1]] - vertices[t[:, 0]], vertices[t[:, 2]] - vertices[t[:, 0]])
+        return normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+
+    def _vertex_area(self, vertices):
+        t = self.triangles
+        return self._incidence @ np.linalg.norm(np.cross(vertices[t[:, 1]] - vertices[t[:, 0]],
+                                                         vertices[t[:, 2]] - vertices[t[:, 0]]), axis=1)
+
+    def _concavity(self, vertices, normals):
+        """Height of the neighbours' mean above each vertex along its normal (cm): > 0 in a crease."""
+        return np.einsum('ij,ij->i', self._neighbour_mean @ vertices - vertices, normals)
+
+    def fold_darkening(self, vertices, normals):
+        """Per-vertex darkening in [0, max_darkening) from compression and creasing against the rest face."""
+        f = self._fold
+        compressed = np.maximum(1.0 - self._vertex_area(vertices) / self._rest_area - f['compression_dead_zone'], 0.0)
+        creased = np.maximum(self._concavity(vertices, normals) - self._rest_concavity - f['crease_dead_zone_cm'], 0.0)
+        dark = f['compression_gain'] * compressed + f['crease_gain'] * creased
+        for _ in range(self._fold_passes):
+            dark = 0.5 * dark + 0.5 * (self._neighbour_mean @ dark)
+        if f['max_darkening'] <= 0:
+            return np.zeros_like(dark)
+        return f['max_darkening'] * np.tanh(dark / f['max_darkening'])
+
     def _shade(self, normals):
         """Lambert shading factor per vertex: ambient + sum of directional lights (head-frame normals
         already turned into the world)."""
@@ -270,11 +318,9 @@ class FaceRenderer:
             renderer.viewport_width, renderer.viewport_height = self.width, self.height
         self.camera.aspectRatio = self.width / self.height
         self._interleaved[:, 0:3] = vertices
-        t = self.triangles
-        face_normals = np.cross(vertices[t[:, 1]] - vertices[t[:, 0]], vertices[t[:, 2]] - vertices[t[:, 0]])
-        normals = self._incidence @ face_normals
-        normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-        self._interleaved[:, 5:8] = self._vertex_colours(normals @ head[:3, :3].T)[:, :3]
+        normals = self._normals(vertices)
+        shade = 1.0 - self.fold_darkening(vertices, normals)
+        self._interleaved[:, 5:8] = self._vertex_colours(normals @ head[:3, :3].T)[:, :3] * shade[:, None]
         primitive = self._face_primitive
         if primitive._in_context():
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, primitive._buffers[0])

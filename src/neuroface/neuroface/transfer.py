@@ -108,27 +108,49 @@ def side_by_side_frame(source, render, height=360):
     return np.hstack([left, right])
 
 
+class _Mp4:
+    """An mp4 written frame by frame to a .part file, renamed to its name only once complete."""
+
+    def __init__(self, path, fps):
+        self.path, self.fps = Path(path), fps
+        self.partial = self.path.with_name(self.path.stem + '.part.mp4')
+        self.writer = None
+
+    def write(self, rgb):
+        import cv2
+        if self.writer is None:
+            h, w = rgb.shape[:2]
+            self.writer = cv2.VideoWriter(str(self.partial), cv2.VideoWriter_fourcc(*'mp4v'), self.fps, (w, h))
+        self.writer.write(np.ascontiguousarray(rgb[:, :, ::-1]))
+
+    def close(self):
+        if self.writer is not None:
+            self.writer.release()
+            self.partial.replace(self.path)
+
+
 class SideBySideWriter:
-    """source | transferred pairs, written as they come: an mp4 for a video (to a .part file, renamed
-    only once complete), a PNG grid for stills (an image set is small enough to hold)."""
+    """source | transferred pairs and the render alone at its full resolution (`avatar`), written as they
+    come: mp4s for a video, PNG grids for stills (an image set is small enough to hold)."""
 
     def __init__(self, out, fps, still):
         self.out, self.fps, self.still = Path(out), fps, still
         self.out.mkdir(parents=True, exist_ok=True)
-        self.path = self.out / ('side_by_side.png' if still else 'side_by_side.mp4')
-        self.partial = self.out / 'side_by_side.part.mp4'
-        self.pairs, self.writer = [], None
+        suffix = '.png' if still else '.mp4'
+        self.path = self.out / f'side_by_side{suffix}'
+        self.avatar_path = self.out / f'avatar{suffix}'
+        self.pairs, self.renders = [], []
+        if not still:
+            self.videos = (_Mp4(self.path, fps), _Mp4(self.avatar_path, fps))
 
     def add(self, source, render):
-        import cv2
         pair = side_by_side_frame(source, render)
         if self.still:
             self.pairs.append(pair)
-            return
-        if self.writer is None:
-            h, w = pair.shape[:2]
-            self.writer = cv2.VideoWriter(str(self.partial), cv2.VideoWriter_fourcc(*'mp4v'), self.fps, (w, h))
-        self.writer.write(np.ascontiguousarray(pair[:, :, ::-1]))
+            self.renders.append(render)
+        else:
+            self.videos[0].write(pair)
+            self.videos[1].write(render)
 
     def close(self):
         import cv2
@@ -136,13 +158,14 @@ class SideBySideWriter:
             width = max(p.shape[1] for p in self.pairs)
             grid = np.vstack([np.pad(p, ((0, 0), (0, width - p.shape[1]), (0, 0))) for p in self.pairs])
             cv2.imwrite(str(self.path), grid[:, :, ::-1])
-        elif self.writer is not None:
-            self.writer.release()
-            self.partial.replace(self.path)
+            cv2.imwrite(str(self.avatar_path), np.hstack(self.renders)[:, :, ::-1])
+        elif not self.still:
+            for video in self.videos:
+                video.close()
         return self.path
 
 
-def write_outputs(out, result, names, still, side_path):
+def write_outputs(out, result, names, still, side_path, avatar_path=None):
     """AU CSVs, activations CSV, evaluation summary, AU plot (the side-by-side is SideBySideWriter's)."""
     import csv
     import json
@@ -167,6 +190,8 @@ def write_outputs(out, result, names, still, side_path):
     both = [i for i in range(result.frames) if result.source_results[i].success and result.transfer_results[i].success]
     summary = {'frames': result.frames, 'source_faces': sum(r.success for r in result.source_results),
                'transfer_faces': sum(r.success for r in result.transfer_results), 'side_by_side': str(side_path)}
+    if avatar_path is not None:
+        summary['avatar'] = str(avatar_path)
     if both:
         src = np.array([result.source_results[i].au_vector() for i in both])
         dst = np.array([result.transfer_results[i].au_vector() for i in both])

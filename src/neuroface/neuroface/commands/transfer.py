@@ -61,7 +61,8 @@ def run(args):
     side_by_side.close()
     seconds['read_simulate_render_read_back'] = time.perf_counter() - started
     started = time.perf_counter()
-    summary = write_outputs(args.output, result, transfer.network.actuator_names, still, side_by_side.path)
+    summary = write_outputs(args.output, result, transfer.network.actuator_names, still, side_by_side.path,
+                            side_by_side.avatar_path)
     seconds['write'] = time.perf_counter() - started
     summary['seconds'] = {stage: round(value, 2) for stage, value in seconds.items()}
     print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict) or k == 'seconds'}))
