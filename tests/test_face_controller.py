@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from face_controller.controller import ExpressionController
-from face_controller.evaluation import mse_table
+from face_controller.evaluation import mse_table, skill_table
 from face_controller.expressions import EXPRESSIONS, ExpressionSampler
 from face_controller.network import AUXILIARY, ExpressionNetwork
 from face_perception.action_units import AU_NAMES
@@ -210,3 +210,41 @@ def test_mse_table_scale():
     transferred = np.full((2, 17), 5.0)
     assert mse_table(source, transferred)['mean_mse'] == 1.0
     assert mse_table(source, source)['mean_mse'] == 0.0
+
+
+def test_skill_table_is_one_minus_the_mse_ratio_to_a_still_neutral_face():
+    rng = np.random.default_rng(0)
+    source = rng.uniform(0, 5, (10, 17))
+    neutral = np.full(17, 0.5)
+    perfect = skill_table(source, source, neutral)
+    assert perfect['skill'] == 1.0 and set(perfect['per_au_skill'].values()) == {1.0}
+    assert skill_table(source, np.tile(neutral, (10, 1)), neutral)['skill'] == 0.0   # doing nothing
+    halfway = source + 0.5 * (neutral - source)                    # half the neutral face's error
+    assert skill_table(source, halfway, neutral)['skill'] == pytest.approx(0.75, abs=1e-4)
+    worse = skill_table(source, source + 5.0, neutral)
+    assert worse['skill'] < 0
+    source[:, 3] = 0.5                                             # the neutral face is already right
+    assert skill_table(source, source, neutral)['per_au_skill'][AU_NAMES[3]] is None
+    assert skill_table(source, source, neutral)['skill'] == 1.0
+
+
+def test_evaluate_reports_mse_skill_and_the_neutral_baseline(tmp_path, asset):
+    import shutil
+    import subprocess
+    import sys
+    folder = tmp_path / 'stills'
+    folder.mkdir()
+    for name in ('happy.jpg', 'surprise.jpg'):
+        shutil.copy(asset(name), folder / name)
+    done = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'evaluate', str(folder), '-o', str(tmp_path / 'ev'),
+                           '--json'], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(done.stdout.strip().splitlines()[-1])
+    entry = report['inputs'][str(folder)]
+    baseline = entry['neutral_face_baseline']['mean_mse']
+    for variant in ('normalized_with_jaw', 'unnormalized_without_jaw'):
+        scored = entry[variant]
+        assert scored['transfer_detected'] == 2 and set(scored['per_au_skill']) == set(AU_NAMES)
+        # both frames were detected, so the skill is exactly 1 - MSE / the baseline's MSE (up to rounding)
+        assert scored['skill'] == pytest.approx(1 - scored['mean_mse'] / baseline, abs=0.01)
+    assert report['overall_mean_skill_normalized_with_jaw'] == entry['normalized_with_jaw']['skill']

@@ -90,6 +90,8 @@ def test_transfer_stills_writes_a_grid(tmp_path, asset):
     assert avatars is not None and avatars.shape[:2] == (256, 2 * 256)
     rows = read_openface_csv(tmp_path / 'out' / 'transferred_aus.csv')
     assert [r['success'] for r in rows] == [True, True]
+    summary = json.loads((tmp_path / 'out' / 'summary.json').read_text())
+    assert summary['au_skill']['skill'] < 1 and len(summary['au_skill']['per_au_skill']) == 17
 
 
 def test_transfer_rejects_a_missing_input(tmp_path):

@@ -1,6 +1,7 @@
 """Evaluate expression transfer (thesis Table 4.1) on images, folders or videos: per-AU and mean MSE
 between source AUs and AUs re-extracted from the rendered transfer (intensities / 5), with and
-without AU normalization and jaw; writes a source | transfer image grid per input set."""
+without AU normalization and jaw, and the skill against a neutral face held still (1 - MSE / MSE of
+the neutral face); writes a source | transfer image grid per input set."""
 
 
 def add_arguments(parser):
@@ -51,13 +52,17 @@ def run(args):
         entry['grid'] = str(grid_path)
         report[spec] = entry
     means = [e['normalized_with_jaw']['mean_mse'] for e in report.values() if 'normalized_with_jaw' in e]
+    skills = [e['normalized_with_jaw']['skill'] for e in report.values()
+              if e.get('normalized_with_jaw', {}).get('skill') is not None]
     summary = {'inputs': report, 'overall_mean_mse_normalized_with_jaw':
-               round(float(np.mean(means)), 4) if means else None}
+               round(float(np.mean(means)), 4) if means else None,
+               'overall_mean_skill_normalized_with_jaw': round(float(np.mean(skills)), 4) if skills else None}
     (out / 'report.json').write_text(json.dumps(summary, indent=1))
     if args.json:
         print(json.dumps(summary))
     else:
         for spec, entry in report.items():
-            line = ', '.join(f"{k}={v['mean_mse']}" for k, v in entry.items() if isinstance(v, dict) and 'mean_mse' in v)
+            line = ', '.join(f"{k}={v['mean_mse']}" + (f" (skill {v['skill']})" if v.get('skill') is not None else '')
+                             for k, v in entry.items() if isinstance(v, dict) and 'mean_mse' in v)
             print(f'{spec}: {line}', file=sys.stdout)
         print(f'report: {out / "report.json"}')

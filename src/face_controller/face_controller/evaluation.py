@@ -39,12 +39,31 @@ def mse_table(source_aus, transferred_aus):
     return {'mean_mse': round(float(per_au.mean()), 4), 'per_au_mse': table}
 
 
+def skill_table(source_aus, transferred_aus, neutral_aus):
+    """Skill against doing nothing (DESIGN.md 7): 1 - MSE(transfer) / MSE(the neutral face held still), per
+    AU and for the input (its mean MSEs), on intensities / 5 as in `mse_table`. 1 is a perfect transfer, 0
+    no better than a neutral face that never moves, below 0 worse; None where the neutral face's MSE is 0.
+    `neutral_aus`: the neutral face's AUs (one vector, or one per frame) read by the same reader."""
+    a = np.asarray(source_aus, float)
+    transfer = (((a - np.asarray(transferred_aus, float)) / 5.0) ** 2).mean(axis=0)
+    still = (((a - np.broadcast_to(np.asarray(neutral_aus, float), a.shape)) / 5.0) ** 2).mean(axis=0)
+
+    def skill(transfer_mse, still_mse):
+        return round(float(1.0 - transfer_mse / still_mse), 4) if still_mse > 0 else None
+    return {'skill': skill(transfer.mean(), still.mean()),
+            'per_au_skill': {au: skill(t, n) for au, t, n in zip(AU_NAMES, transfer, still)}}
+
+
 def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterations=None):
     """Render the transfer of every source AU vector under each variant and score it.
 
     `settle_iterations` should match the training data's (config/face_controller/generation.yaml),
     so that the network is judged on renders like those it learnt from."""
     report, renders = {}, {}
+    # what no transfer at all scores: the neutral face against every source frame; each variant's skill
+    # is measured against it
+    pipeline.model.reset()
+    still = pipeline.render_and_extract(neutral_activation())
     for name, (normalize, use_jaw) in variants.items():
         activations = transfer_activations(source_aus, network, normalize, use_jaw)
         pipeline.model.reset()
@@ -53,13 +72,12 @@ def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterat
         transferred = np.array([r.au_vector() for r in results])
         scored = detected
         entry = mse_table(source_aus[scored], transferred[scored]) if scored.any() else {'mean_mse': None}
+        if scored.any() and still.success:
+            entry.update(skill_table(source_aus[scored], transferred[scored], still.au_vector()))
         entry['frames'] = int(len(results))
         entry['transfer_detected'] = int(detected.sum())
         report[name] = entry
         renders[name] = activations
-    # what no transfer at all scores: the neutral face against every source frame
-    pipeline.model.reset()
-    still = pipeline.render_and_extract(neutral_activation())
     if still.success:
         report['neutral_face_baseline'] = mse_table(source_aus, np.tile(still.au_vector(), (len(source_aus), 1)))
     return report, renders

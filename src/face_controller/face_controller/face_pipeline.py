@@ -3,15 +3,20 @@ from face_perception.action_units import AU_NAMES
 from face_perception.extractor import AUExtractor, neutral_features
 
 
-def rendered_neutral_features(model, renderer):
-    """The extractor features of the model's neutral face, settled from rest and rendered frontally:
-    the neutral its renders are read against (face_perception.neutral). Leaves the model at rest."""
+def render_neutral(model, renderer):
+    """The model's neutral face, settled from rest and rendered frontally. Leaves the model at rest."""
     from face_sim.muscles import neutral_activation
     model.reset()
     model.settle(neutral_activation())
-    features = neutral_features(renderer.render(), 'the rendered neutral face')
+    image = renderer.render()
     model.reset()
-    return features
+    return image
+
+
+def rendered_neutral_features(model, renderer):
+    """The extractor features of the model's neutral render (`render_neutral`): the neutral its renders
+    are read against (face_perception.neutral). Leaves the model at rest."""
+    return neutral_features(render_neutral(model, renderer), 'the rendered neutral face')
 
 
 class FacePipeline:

@@ -27,6 +27,7 @@ class TransferResult:
     head_targets_deg: np.ndarray
     head_actual_deg: np.ndarray
     timestamps: np.ndarray
+    neutral_result: object = None   # the neutral face held still (frontal), read like the renders: skill's baseline
 
 
 class Transfer:
@@ -40,8 +41,10 @@ class Transfer:
         self.network = network or ExpressionNetwork.load(default_weights_path())
         self.model = FaceModel()
         self.renderer = FaceRenderer(size, size, model=self.model)
-        from face_controller.face_pipeline import rendered_neutral_features
-        self.neutral_features = rendered_neutral_features(self.model, self.renderer)
+        from face_controller.face_pipeline import render_neutral
+        from face_perception.extractor import neutral_features
+        self.neutral_image = render_neutral(self.model, self.renderer)
+        self.neutral_features = neutral_features(self.neutral_image, 'the rendered neutral face')
         self.neck = None
         if use_neck:
             from neck_controller.simulation import NeckSimulation
@@ -96,8 +99,10 @@ class Transfer:
             transferred = [future.result() for future in pending]
         if len(transferred) != count:
             raise ValueError(f'the input gave {len(transferred)} frames on its second reading, {count} on its first')
+        with AUExtractor(running_mode='image', neutral=self.neutral_features) as still_reader:
+            neutral_result = still_reader.extract(self.neutral_image)
         return TransferResult(count, source_results, transferred, activations, np.array(targets), np.array(actual),
-                              np.arange(count) / fps)
+                              np.arange(count) / fps, neutral_result)
 
 
 def side_by_side_frame(source, render, height=360):
@@ -170,7 +175,7 @@ def write_outputs(out, result, names, still, side_path, avatar_path=None):
     import csv
     import json
 
-    from face_controller.evaluation import mse_table
+    from face_controller.evaluation import mse_table, skill_table
     from face_perception.action_units import AU_NAMES
     from face_perception.openface_csv import result_row, write_openface_csv
     out = Path(out)
@@ -196,6 +201,8 @@ def write_outputs(out, result, names, still, side_path, avatar_path=None):
         src = np.array([result.source_results[i].au_vector() for i in both])
         dst = np.array([result.transfer_results[i].au_vector() for i in both])
         summary['au_mse'] = mse_table(src, dst)
+        if result.neutral_result is not None and result.neutral_result.success:
+            summary['au_skill'] = skill_table(src, dst, result.neutral_result.au_vector())
         if len(both) >= 2:
             summary['au_correlation'] = {au: (round(float(np.corrcoef(src[:, k], dst[:, k])[0, 1]), 3)
                                               if src[:, k].std() > 0 and dst[:, k].std() > 0 else None)
