@@ -10,6 +10,10 @@ def add_arguments(parser):
     parser.add_argument('--json', action='store_true', help='print the report as one JSON object')
     parser.add_argument('-o', '--output', default='out/evaluate', help='folder for the grids and report.json')
     parser.add_argument('--max-frames', type=int, default=60, help='frames per video, evenly spaced (default 60)')
+    parser.add_argument('--reader', default='ours', metavar='ours|openface:PATH',
+                        help="who reads the AUs that are scored, in the source and in the renders: 'ours' (our "
+                             "extractor, default) or 'openface:PATH' (OpenFace 2.x FeatureExtraction at PATH, every "
+                             'frame as a still with its static AU models); the transfer is driven as without it')
 
 
 def run(args):
@@ -20,7 +24,7 @@ def run(args):
     import cv2
     import numpy as np
 
-    from face_controller.evaluation import evaluate_set, side_by_side
+    from face_controller.evaluation import evaluate_set, parse_reader, side_by_side
     from face_controller.face_pipeline import FacePipeline
     from face_controller.network import ExpressionNetwork, default_weights_path
     from face_perception.extract_command import extract_rows
@@ -28,6 +32,7 @@ def run(args):
 
     from neuroface.paths import load_config
     settle_iterations = int(load_config('face_controller/generation.yaml')['settle_iterations'])
+    reader = parse_reader(args.reader)   # a missing OpenFace binary is refused before any rendering
     network = ExpressionNetwork.load(args.weights or default_weights_path())
     pipeline = FacePipeline(256, 256)
     out = Path(args.output)
@@ -43,7 +48,8 @@ def run(args):
             report[spec] = {'error': 'no face found in any frame'}
             continue
         source_aus = np.array([results[i].au_vector() for i in keep])
-        entry, activations = evaluate_set(source_aus, network, pipeline, settle_iterations=settle_iterations)
+        entry, activations = evaluate_set(source_aus, network, pipeline, settle_iterations=settle_iterations,
+                                          reader=reader, source_images=[frames[i] for i in keep])
         entry['source_frames'], entry['frames_with_face'] = len(results), sum(r.success for r in results)
         renders = [pipeline.render(a, settle_iterations=settle_iterations) for a in activations['normalized_with_jaw']]
         grid = side_by_side([frames[i] for i in keep], renders)
@@ -54,7 +60,7 @@ def run(args):
     means = [e['normalized_with_jaw']['mean_mse'] for e in report.values() if 'normalized_with_jaw' in e]
     skills = [e['normalized_with_jaw']['skill'] for e in report.values()
               if e.get('normalized_with_jaw', {}).get('skill') is not None]
-    summary = {'inputs': report, 'overall_mean_mse_normalized_with_jaw':
+    summary = {'reader': reader.name if reader else 'ours', 'inputs': report, 'overall_mean_mse_normalized_with_jaw':
                round(float(np.mean(means)), 4) if means else None,
                'overall_mean_skill_normalized_with_jaw': round(float(np.mean(skills)), 4) if skills else None}
     (out / 'report.json').write_text(json.dumps(summary, indent=1))

@@ -54,32 +54,95 @@ def skill_table(source_aus, transferred_aus, neutral_aus):
             'per_au_skill': {au: skill(t, n) for au, t, n in zip(AU_NAMES, transfer, still)}}
 
 
-def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterations=None):
+class ExtractorReader:
+    """Our own extractor as the reader of evaluation images (one IMAGE-mode AUExtractor)."""
+    name = 'ours'
+
+    def __init__(self, extractor):
+        self.extractor = extractor
+
+    def read(self, images):
+        """(AUs (n, 17), success (n,)) of RGB images."""
+        results = [self.extractor.extract(image) for image in images]
+        return (np.array([r.au_vector() for r in results]).reshape(len(results), len(AU_NAMES)),
+                np.array([r.success for r in results], bool))
+
+
+class OpenFaceReader:
+    """OpenFace 2.x FeatureExtraction (a binary built outside the project) as the reader: every image is
+    read as a still with the static AU models (face_perception.openface_reader)."""
+
+    def __init__(self, binary):
+        from face_perception.openface_reader import check_binary
+        self.binary = check_binary(binary)
+        self.name = f'openface:{binary}'
+
+    def read(self, images):
+        from face_perception.openface_reader import au_matrix, read_frames_with_openface
+        return au_matrix(read_frames_with_openface(self.binary, images))
+
+
+def parse_reader(spec):
+    """`--reader`: 'ours' (None: our extractor) or 'openface:PATH' (an OpenFaceReader; a missing or
+    broken binary is a ValueError that says what is wrong)."""
+    if spec in (None, '', 'ours'):
+        return None
+    if spec.startswith('openface:') and spec[len('openface:'):]:
+        return OpenFaceReader(spec[len('openface:'):])
+    raise ValueError(f"--reader {spec}: expected 'ours' or 'openface:PATH' (PATH: OpenFace's FeatureExtraction)")
+
+
+def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterations=None, reader=None,
+                 source_images=None):
     """Render the transfer of every source AU vector under each variant and score it.
 
-    `settle_iterations` should match the training data's (config/face_controller/generation.yaml),
-    so that the network is judged on renders like those it learnt from."""
-    report, renders = {}, {}
-    # what no transfer at all scores: the neutral face against every source frame; each variant's skill
-    # is measured against it
-    pipeline.model.reset()
-    still = pipeline.render_and_extract(neutral_activation())
+    The transfer is driven by `source_aus` whichever reader scores it. The scores compare
+    what one reader sees in the source and in the renders: by default our extractor (the renders read
+    by the pipeline's, the source given as `source_aus`); with `reader` (e.g. OpenFaceReader) that reader
+    reads `source_images` (the frames of `source_aus`, in order) and every render, and only frames in which
+    it finds a face on both sides are scored. `settle_iterations` should match the training data's
+    (config/face_controller/generation.yaml), so that the network is judged on renders like those it learnt
+    from."""
+    report, renders, images = {}, {}, {}
     for name, (normalize, use_jaw) in variants.items():
         activations = transfer_activations(source_aus, network, normalize, use_jaw)
         pipeline.model.reset()
-        results = [pipeline.render_and_extract(a, settle_iterations=settle_iterations) for a in activations]
-        detected = np.array([r.success for r in results])
-        transferred = np.array([r.au_vector() for r in results])
-        scored = detected
-        entry = mse_table(source_aus[scored], transferred[scored]) if scored.any() else {'mean_mse': None}
-        if scored.any() and still.success:
-            entry.update(skill_table(source_aus[scored], transferred[scored], still.au_vector()))
-        entry['frames'] = int(len(results))
-        entry['transfer_detected'] = int(detected.sum())
-        report[name] = entry
+        images[name] = [pipeline.render(a, settle_iterations=settle_iterations) for a in activations]
         renders[name] = activations
-    if still.success:
-        report['neutral_face_baseline'] = mse_table(source_aus, np.tile(still.au_vector(), (len(source_aus), 1)))
+    # what no transfer at all scores: the neutral face against every source frame; each variant's skill
+    # is measured against it
+    pipeline.model.reset()
+    neutral_image = pipeline.render(neutral_activation())
+    n = len(source_aus)
+    reads_source = reader is not None
+    if reads_source and (source_images is None or len(source_images) != n):
+        raise ValueError('a reader of its own needs the source images of the source AUs')
+    reader = reader or ExtractorReader(pipeline.extractor)
+    batch = list(source_images) if reads_source else []
+    for name in variants:
+        batch += images[name]
+    aus, found = reader.read(batch + [neutral_image])     # one call: OpenFace starts once
+    if reads_source:
+        source, source_found = aus[:n], found[:n]
+        aus, found = aus[n:], found[n:]
+    else:
+        source, source_found = np.asarray(source_aus), np.ones(n, bool)
+    neutral, neutral_found = aus[-1], bool(found[-1])
+    for k, name in enumerate(variants):
+        transferred, detected = aus[k * n:(k + 1) * n], found[k * n:(k + 1) * n]
+        scored = detected & source_found
+        entry = mse_table(source[scored], transferred[scored]) if scored.any() else {'mean_mse': None}
+        if scored.any() and neutral_found:
+            entry.update(skill_table(source[scored], transferred[scored], neutral))
+        entry['frames'] = int(n)
+        entry['transfer_detected'] = int(detected.sum())
+        if reads_source:
+            entry['scored_frames'] = int(scored.sum())
+        report[name] = entry
+    if neutral_found and source_found.any():
+        report['neutral_face_baseline'] = mse_table(source[source_found], np.tile(neutral, (int(source_found.sum()), 1)))
+    if reads_source:
+        report['source_detected'] = int(source_found.sum())
     return report, renders
 
 

@@ -1,7 +1,10 @@
-"""OpenFace 2.x `FeatureExtraction` as an independent AU reader of images: a measuring instrument the
-user builds outside the project (../shared/tools/build-openface.sh), never a dependency.
+"""OpenFace 2.x `FeatureExtraction` as an independent AU reader of images, frames and videos: a measuring
+instrument the user builds outside the project (../shared/tools/build-openface.sh), never a dependency.
 
     rows = read_images_with_openface('/path/FeatureExtraction', ['a.png', 'b.png'])   # one dict per image
+    rows = read_frames_with_openface('/path/FeatureExtraction', [rgb, rgb])           # RGB arrays, as stills
+    rows = read_video_with_openface('/path/FeatureExtraction', 'clip.mp4')           # one dict per frame
+    aus, success = au_matrix(rows)                                                   # (n, 17), (n,)
 """
 import os
 import shutil
@@ -9,7 +12,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from face_perception.openface_csv import read_openface_csv
+from face_perception.openface_csv import AU_COLUMNS, read_openface_csv
 
 CLNF_MODEL = 'model/main_clnf_general.txt'     # the CLNF landmark model; the snapshot has no CE-CLM
 COPIES = 3                                       # OpenFace's AU smoothing window over a sequence
@@ -28,6 +31,25 @@ def check_binary(binary):
     return path
 
 
+def _run(binary, input_args, name, work, static, timeout_s, what):
+    """Run FeatureExtraction on `input_args` (`-fdir DIR` or `-f FILE`) and return the rows of the CSV it
+    writes as `name`.csv, or a RuntimeError with the tail of its output."""
+    command = [str(binary), *input_args, '-mloc', CLNF_MODEL, '-aus', '-pose', '-out_dir', str(Path(work) / 'out')]
+    if static:
+        command.insert(3, '-au_static')
+    try:
+        done = subprocess.run(command, cwd=binary.parent, capture_output=True, text=True, timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        raise RuntimeError(f'OpenFace {binary} took over {timeout_s} s on {what}') from None
+    except OSError as error:
+        raise RuntimeError(f'OpenFace {binary} could not be started: {error}') from None
+    csv_path = Path(work) / 'out' / f'{name}.csv'
+    if done.returncode != 0 or not csv_path.is_file():
+        tail = (done.stdout + done.stderr)[-800:]
+        raise RuntimeError(f'OpenFace {binary} failed (exit {done.returncode}) on {what}:\n{tail}')
+    return read_openface_csv(csv_path)
+
+
 def read_images_with_openface(binary, images, static=True, timeout_s=600):
     """AU rows (dicts as `read_openface_csv` gives, `success` False where no face was found) for each
     image in `images`, in their order.  Stills go through `-fdir` (OpenFace's `-f` decodes through FFmpeg
@@ -42,22 +64,47 @@ def read_images_with_openface(binary, images, static=True, timeout_s=600):
     for image in images:
         if not image.is_file():
             raise ValueError(f'{image}: no such image')
+    if not images:
+        return []
     with tempfile.TemporaryDirectory(prefix='neuroface_openface_') as work:
         folder = Path(work) / 'images'
         folder.mkdir()
         for k, image in enumerate(images):      # numbered copies: -fdir reads in name order
             for copy in range(COPIES):
-                shutil.copyfile(image, folder / f'{k:05d}_{copy}{image.suffix.lower()}')
-        command = [str(binary), '-fdir', str(folder), '-mloc', CLNF_MODEL, '-aus', '-pose', '-out_dir',
-                   str(Path(work) / 'out')]
-        if static:
-            command.insert(3, '-au_static')
-        done = subprocess.run(command, cwd=binary.parent, capture_output=True, text=True, timeout=timeout_s)
-        csv_path = Path(work) / 'out' / 'images.csv'
-        if done.returncode != 0 or not csv_path.is_file():
-            tail = (done.stdout + done.stderr)[-800:]
-            raise RuntimeError(f'OpenFace {binary} failed (exit {done.returncode}) on {len(images)} images:\n{tail}')
-        rows = read_openface_csv(csv_path)
+                shutil.copyfile(image, folder / f'{k:06d}_{copy}{image.suffix.lower()}')
+        rows = _run(binary, ['-fdir', str(folder)], 'images', work, static, timeout_s, f'{len(images)} images')
     if len(rows) != COPIES * len(images):
         raise RuntimeError(f'OpenFace wrote {len(rows)} rows for {COPIES} x {len(images)} images')
     return rows[COPIES // 2::COPIES]
+
+
+def read_frames_with_openface(binary, frames, static=True, timeout_s=600):
+    """`read_images_with_openface` of RGB frames (HxWx3 uint8 arrays), written losslessly as PNGs first."""
+    import cv2
+    binary = check_binary(binary)
+    with tempfile.TemporaryDirectory(prefix='neuroface_frames_') as folder:
+        paths = []
+        for k, rgb in enumerate(frames):
+            paths.append(Path(folder) / f'{k:06d}.png')
+            if not cv2.imwrite(str(paths[-1]), rgb[:, :, ::-1]):
+                raise RuntimeError(f'could not write frame {k} ({getattr(rgb, "shape", None)}) for OpenFace')
+        return read_images_with_openface(binary, paths, static, timeout_s)
+
+
+def read_video_with_openface(binary, video, static=False, timeout_s=1800):
+    """AU rows for every frame of a video file, read with `-f` as one sequence: landmarks tracked from
+    frame to frame and, unless `static`, OpenFace's dynamic AU models with its person-specific neutral
+    calibration over the whole video.  OpenFace decodes the file itself (through FFmpeg)."""
+    binary = check_binary(binary)
+    video = Path(video)
+    if not video.is_file():
+        raise ValueError(f'{video}: no such video')
+    with tempfile.TemporaryDirectory(prefix='neuroface_openface_') as work:
+        return _run(binary, ['-f', str(video.resolve())], video.stem, work, static, timeout_s, str(video))
+
+
+def au_matrix(rows):
+    """(AU intensities (n, 17) in AU_NAMES order, success (n,) bool) of OpenFace rows."""
+    import numpy as np
+    aus = np.array([[row[column] for column in AU_COLUMNS] for row in rows], float).reshape(len(rows), len(AU_COLUMNS))
+    return aus, np.array([row['success'] for row in rows], bool)
