@@ -21,6 +21,7 @@ setup(
             'video_source = face_perception.nodes.video_source:main',
             'au_extractor = face_perception.nodes.au_extractor:main',
             'bag_replay = face_perception.nodes.bag_replay:main',
+            'openface_replay = face_perception.nodes.openface_replay:main',
         ],
     },
 )

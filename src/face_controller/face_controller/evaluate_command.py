@@ -14,6 +14,25 @@ def add_arguments(parser):
                         help="who reads the AUs that are scored, in the source and in the renders: 'ours' (our "
                              "extractor, default) or 'openface:PATH' (OpenFace 2.x FeatureExtraction at PATH, every "
                              'frame as a still with its static AU models); the transfer is driven as without it')
+    parser.add_argument('--aus', action='append', default=None, metavar='FILE.csv',
+                        help="the source's AUs from this OpenFace CSV (one row per frame) instead of our extractor; "
+                             'give one --aus per input, in the order of the inputs')
+
+
+def openface_sources(inputs, csv_paths):
+    """{input: its OpenFace CSV's OpenFaceTrack}, every CSV checked against its input before any rendering."""
+    from face_perception.frame_sources import is_still_input, open_source
+    from face_perception.openface_csv import read_openface_track
+    if len(csv_paths) != len(inputs):
+        raise ValueError(f'--aus given {len(csv_paths)} times for {len(inputs)} inputs: give one OpenFace CSV per input, '
+                         'in the order of the inputs')
+    sources = {}
+    for spec, csv_path in zip(inputs, csv_paths):
+        source = open_source(spec)
+        count = sum(1 for _ in open_source(spec))
+        fps = None if is_still_input(spec) else source.fps
+        sources[spec] = read_openface_track(csv_path, frame_count=count, fps=fps, media=spec)
+    return sources
 
 
 def run(args):
@@ -37,10 +56,11 @@ def run(args):
     pipeline = FacePipeline(256, 256)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
+    openface = openface_sources(args.inputs, args.aus) if args.aus else {}
     report = {}
     for spec in args.inputs:
         frames = [f.rgb for f in open_source(spec)]
-        _, results = extract_rows(spec, progress=False)
+        results = openface[spec].results if spec in openface else extract_rows(spec, progress=False)[1]
         keep = [i for i, r in enumerate(results) if r.success]
         if args.max_frames and len(keep) > args.max_frames:
             keep = [keep[int(i)] for i in np.linspace(0, len(keep) - 1, args.max_frames).round()]
@@ -51,6 +71,7 @@ def run(args):
         entry, activations = evaluate_set(source_aus, network, pipeline, settle_iterations=settle_iterations,
                                           reader=reader, source_images=[frames[i] for i in keep])
         entry['source_frames'], entry['frames_with_face'] = len(results), sum(r.success for r in results)
+        entry['source_aus_from'] = str(openface[spec].path) if spec in openface else 'neuroface extractor'
         renders = [pipeline.render(a, settle_iterations=settle_iterations) for a in activations['normalized_with_jaw']]
         grid = side_by_side([frames[i] for i in keep], renders)
         grid_path = out / f'{Path(spec).name}_grid.png'

@@ -170,8 +170,10 @@ class SideBySideWriter:
         return self.path
 
 
-def write_outputs(out, result, names, still, side_path, avatar_path=None):
-    """AU CSVs, activations CSV, evaluation summary, AU plot (the side-by-side is SideBySideWriter's)."""
+def write_outputs(out, result, names, still, side_path, avatar_path=None, source_aus_from='neuroface extractor'):
+    """AU CSVs, activations CSV, evaluation summary, AU plot (the side-by-side is SideBySideWriter's).
+    `source_aus_from` says who read the source's AUs (an OpenFace CSV's path with `transfer --aus`);
+    the transferred side is always read by our extractor."""
     import csv
     import json
 
@@ -194,7 +196,8 @@ def write_outputs(out, result, names, still, side_path, avatar_path=None):
                             + [f'{v:.2f}' for v in result.head_targets_deg[i]] + [f'{v:.2f}' for v in result.head_actual_deg[i]])
     both = [i for i in range(result.frames) if result.source_results[i].success and result.transfer_results[i].success]
     summary = {'frames': result.frames, 'source_faces': sum(r.success for r in result.source_results),
-               'transfer_faces': sum(r.success for r in result.transfer_results), 'side_by_side': str(side_path)}
+               'transfer_faces': sum(r.success for r in result.transfer_results), 'side_by_side': str(side_path),
+               'source_aus_from': str(source_aus_from), 'transferred_aus_from': 'neuroface extractor'}
     if avatar_path is not None:
         summary['avatar'] = str(avatar_path)
     if both:

@@ -1,9 +1,10 @@
 """Run the whole node graph without a ROS distribution: source (video, camera or bag) ->
 au_extractor -> expression_controller; face/head_pose -> voluntary_controller; simulator with the
-reflex controller composed in. Each node runs as its own process (the default, and the one that
-keeps real time on two cores), or with --one-process all are composed in one process under a
-multi-threaded executor (one GIL: the physics keeps real time, the face renders about half its
-frames); same topics as the launch files."""
+reflex controller composed in; an OpenFace CSV (openface:FILE.csv) is replayed on face/action_units
+and face/head_pose in place of the source and au_extractor. Each node runs as its own process (the
+default, and the one that keeps real time on two cores), or with --one-process all are composed in
+one process under a multi-threaded executor (one GIL: the physics keeps real time, the face renders
+about half its frames); same topics as the launch files."""
 import os
 import signal
 import subprocess
@@ -23,7 +24,8 @@ NODES = [  # (package, executable, node name, params file in config/ros)
 
 def add_arguments(parser):
     parser.add_argument('--source', required=True,
-                        help='video file, image folder, image, camera:N (or N), or bag:DIR')
+                        help='video file, image folder, image, camera:N (or N), bag:DIR, or openface:FILE.csv '
+                             '(an OpenFace CSV replayed at its timestamps instead of a camera and au_extractor)')
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument('--processes', action='store_true', help='one process per node (the default)')
     mode.add_argument('--one-process', action='store_true',
@@ -35,6 +37,12 @@ def add_arguments(parser):
 
 def source_node(spec, loop):
     """(package, executable, node name, params file, overrides) of the frame source for `spec`."""
+    if spec.startswith('openface:'):
+        from face_perception.openface_csv import read_openface_track
+        path = Path(spec[len('openface:'):])
+        read_openface_track(path, increasing_timestamps=True)  # the node's own check, before anything starts
+        return ('face_perception', 'openface_replay', 'openface_replay', 'openface_replay.yaml',
+                {'csv': str(path), 'loop': loop})
     if spec.startswith('bag:'):
         path = Path(spec[4:])
         if not path.exists():
@@ -52,12 +60,17 @@ def source_node(spec, loop):
             {'source': spec, 'loop': loop})
 
 
+def graph_nodes(source):
+    """NODES for this source: an OpenFace replay publishes the AUs itself, so au_extractor is left out."""
+    return [n for n in NODES if not (source[1] == 'openface_replay' and n[1] == 'au_extractor')]
+
+
 def parameters_file(source, use_sim_time):
     """One ROS 2 parameter file for every node: config/ros/*.yaml plus the source and use_sim_time."""
     import yaml
     from neuroface.paths import config_dir
     merged = {}
-    entries = [source[:4] + (source[4],)] + [n + ({},) for n in NODES]
+    entries = [source[:4] + (source[4],)] + [n + ({},) for n in graph_nodes(source)]
     for _, _, name, file_name, overrides in entries:
         data = yaml.safe_load((config_dir() / 'ros' / file_name).read_text()) or {}
         for node_name, entry in data.items():  # a file may also hold nodes composed into `name`
@@ -84,6 +97,7 @@ def run_composed(source, params_file, duration):
     classes = {
         'video_source': ('face_perception.nodes.video_source', 'VideoSource'),
         'bag_replay': ('face_perception.nodes.bag_replay', 'BagReplay'),
+        'openface_replay': ('face_perception.nodes.openface_replay', 'OpenFaceReplayNode'),
         'au_extractor': ('face_perception.nodes.au_extractor', 'AUExtractorNode'),
         'expression_controller': ('face_controller.nodes.expression_controller', 'ExpressionControllerNode'),
         'voluntary_controller': ('neck_controller.nodes.voluntary_controller', 'VoluntaryControllerNode'),
@@ -92,7 +106,7 @@ def run_composed(source, params_file, duration):
     nodes = []
     executor = None
     try:
-        for name in [n[2] for n in NODES] + [source[2]]:  # the source last: everything listens when frames flow
+        for name in [n[2] for n in graph_nodes(source)] + [source[2]]:  # the source last: everything listens when frames flow
             if stop.is_set():
                 return 0
             module, cls = classes[name]
@@ -130,7 +144,7 @@ def run_processes(source, params_file, duration, stop_timeout=10.0):
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stopping.set())
     try:
-        for package, executable, _, _ in NODES + [source[:4]]:
+        for package, executable, _, _ in graph_nodes(source) + [source[:4]]:
             processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
                                               start_new_session=True))
             if stopping.is_set():

@@ -1,6 +1,10 @@
 """Transfer the expressions and head pose of an image, folder, video or rosbag onto the
 biomechanical face: writes a side-by-side video/grid (source | transferred), the source and
-transferred AUs as OpenFace CSVs, the activations CSV and an evaluation summary."""
+transferred AUs as OpenFace CSVs, the activations CSV and an evaluation summary.
+
+With --aus, the source's AUs and head pose come from an OpenFace CSV of the same input (OpenFace 2.x
+FeatureExtraction's own, or ours) instead of our extractor's reading, as in the thesis; the renders
+are still read back by our extractor."""
 
 
 def add_arguments(parser):
@@ -13,6 +17,15 @@ def add_arguments(parser):
     parser.add_argument('--neutral', default=None, metavar='IMAGE',
                         help="a neutral photo of the source's subject, against which its chin (AU17) is read "
                              "(default: a video's own least raised chin so far; none for stills)")
+    parser.add_argument('--aus', default=None, metavar='FILE.csv',
+                        help="drive the network with the AUs and head pose (pose_Rx/Ry/Rz) of this OpenFace CSV of "
+                             "the input, one row per frame, instead of our extractor's reading of the source")
+
+
+def is_bag(spec):
+    from pathlib import Path
+    path = Path(spec[4:] if spec.startswith('bag:') else spec)
+    return spec.startswith('bag:') or (path.is_dir() and (path / 'metadata.yaml').is_file())
 
 
 def open_frames(spec, max_frames=None):
@@ -24,7 +37,7 @@ def open_frames(spec, max_frames=None):
     from face_perception.frame_sources import is_still_input, open_source
     limit = max_frames or None
     path = Path(spec[4:] if spec.startswith('bag:') else spec)
-    if spec.startswith('bag:') or (path.is_dir() and (path / 'metadata.yaml').is_file()):
+    if is_bag(spec):
         from face_perception.bags import read_frames
         stamps = [f.stamp_ns for f in islice(read_frames(str(path)), limit)]
         span = (stamps[-1] - stamps[0]) / 1e9 if len(stamps) >= 2 else 0.0
@@ -32,6 +45,16 @@ def open_frames(spec, max_frames=None):
         return (lambda: (f.rgb for f in islice(read_frames(str(path)), limit))), fps, False
     source = open_source(spec)  # raises a clear error for a missing or unreadable input
     return (lambda: (f.rgb for f in islice(open_source(spec), limit))), source.fps, is_still_input(spec)
+
+
+def source_results_from_csv(csv_path, spec, fps, still, max_frames=None):
+    """FaceResults of the source from an OpenFace CSV, checked against every frame of the input (a
+    video's timestamps against its frame rate; a bag's rate is estimated, so its timestamps are not)."""
+    from face_perception.openface_csv import read_openface_track
+    every_frame, _, _ = open_frames(spec)
+    count = sum(1 for _ in every_frame())
+    track = read_openface_track(csv_path, frame_count=count, fps=None if still or is_bag(spec) else fps, media=spec)
+    return track.results[:max_frames or None]
 
 
 def run(args):
@@ -42,10 +65,15 @@ def run(args):
     from neuroface.transfer import SideBySideWriter, Transfer, write_outputs
     seconds = {}
     started = time.perf_counter()
+    if args.aus and args.neutral:
+        raise ValueError('--neutral is for our extractor reading the source; with --aus the source AUs come from the CSV')
     neutral = neutral_from_image(args.neutral, '--neutral')
     frames, fps, still = open_frames(args.input, args.max_frames)
-    with AUExtractor(running_mode='image' if still else 'video', neutral=neutral) as extractor:
-        source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames())]
+    if args.aus:
+        source_results = source_results_from_csv(args.aus, args.input, fps, still, args.max_frames)
+    else:
+        with AUExtractor(running_mode='image' if still else 'video', neutral=neutral) as extractor:
+            source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames())]
     if not source_results:
         raise ValueError(f'{args.input}: no frames')
     seconds['read_and_source_aus'] = time.perf_counter() - started
@@ -62,7 +90,7 @@ def run(args):
     seconds['read_simulate_render_read_back'] = time.perf_counter() - started
     started = time.perf_counter()
     summary = write_outputs(args.output, result, transfer.network.actuator_names, still, side_by_side.path,
-                            side_by_side.avatar_path)
+                            side_by_side.avatar_path, source_aus_from=args.aus or 'neuroface extractor')
     seconds['write'] = time.perf_counter() - started
     summary['seconds'] = {stage: round(value, 2) for stage, value in seconds.items()}
     print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict) or k == 'seconds'}))
