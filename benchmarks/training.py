@@ -2,8 +2,10 @@
 `neuroface train` on that set, both in a temporary folder (nothing under out/ is touched).
 
 The design card's figure is 6,000 pairs; the default N=300 gives a quick figure and the time for
-6,000 is extrapolated linearly from it (and said to be). Usage:
-    python benchmarks/training.py [--json] [--count N] [--workers W] [--epochs E]
+6,000 is extrapolated linearly from it (and said to be). Generation runs once per worker count of
+--workers (default 1 and 2, on the embedded Ray), each into a fresh folder, and their pairs/s ratio is
+reported; with --address it runs on that Ray cluster instead. Training uses the last data set. Usage:
+    python benchmarks/training.py [--json] [--count N] [--workers W [W ...]] [--address HOST:PORT] [--epochs E]
 """
 import argparse
 import json
@@ -40,7 +42,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--json', action='store_true', help='print one JSON object only')
     parser.add_argument('--count', type=int, default=300, help=f'pairs to generate (default 300; {FULL_COUNT} = full)')
-    parser.add_argument('--workers', type=int, default=None, help='generate processes (default: every core)')
+    parser.add_argument('--workers', type=int, nargs='+', default=[1, 2],
+                        help='generate worker counts to time, one run each (default: 1 2)')
+    parser.add_argument('--address', default=None, help='generate on this Ray cluster (HOST:PORT or auto)')
     parser.add_argument('--epochs', type=int, default=None, help='override config/face_controller/network.yaml')
     parser.add_argument('--keep', default=None, help='keep the data set and weights in this folder')
     args = parser.parse_args()
@@ -48,15 +52,20 @@ def main():
     neuroface = str(Path(sys.executable).parent / 'neuroface')
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix='neuroface-bench-training-'))
     try:
-        dataset = folder / 'dataset'
-        generate = [neuroface, 'generate', str(dataset), '--count', str(args.count)]
-        if args.workers:
-            generate += ['--workers', str(args.workers)]
-        try:
-            generate_s, _ = timed(generate)
-        except RuntimeError as error:
-            print(json.dumps({'generate': {'pairs': args.count, 'error': str(error)[-1500:]}}))
-            return 1
+        runs = []
+        for workers in args.workers:
+            dataset = folder / f'dataset_{workers}_workers'
+            generate = [neuroface, 'generate', str(dataset), '--count', str(args.count), '--workers', str(workers)]
+            if args.address:
+                generate += ['--address', args.address]
+            try:
+                seconds, _ = timed(generate)
+            except RuntimeError as error:
+                print(json.dumps({'generate': {'pairs': args.count, 'workers': workers, 'error': str(error)[-1500:]}}))
+                return 1
+            runs.append({'workers': workers, 'pairs': args.count, 'wall_s': round(seconds, 1),
+                         'pairs_per_s': round(args.count / seconds, 2)})
+        generate_s = runs[-1]['wall_s']
         weights = folder / 'network' / 'expression_network.npz'
         train = [neuroface, 'train', str(dataset), '-o', str(weights)]
         if args.epochs:
@@ -64,21 +73,20 @@ def main():
         try:
             train_s, train_log = timed(train)
         except RuntimeError as error:
-            print(json.dumps({'generate': {'pairs': args.count, 'wall_s': round(generate_s, 1)},
-                              'train': {'error': str(error)[-1500:]}}))
+            print(json.dumps({'generate': runs, 'train': {'error': str(error)[-1500:]}}))
             return 1
         result = {
             'cpu_cores': os.cpu_count(),
-            'workers': args.workers or os.cpu_count(),
-            'generate': {'pairs': args.count, 'wall_s': round(generate_s, 1),
-                         'pairs_per_s': round(args.count / generate_s, 2)},
+            'engine': f'ray cluster {args.address}' if args.address else 'embedded local ray',
+            'generate': runs,
+            'generate_speedup_last_to_first': round(runs[-1]['pairs_per_s'] / runs[0]['pairs_per_s'], 2),
             'train': {'pairs': args.count, 'epochs': args.epochs or 'config/face_controller/network.yaml',
                       'wall_s': round(train_s, 1), **train_summary(train_log)},
         }
         if args.count != FULL_COUNT:
             result[f'generate_{FULL_COUNT}_pairs_wall_s_extrapolated'] = round(generate_s * FULL_COUNT / args.count, 0)
             result['note'] = (f'generate time for {FULL_COUNT} pairs is extrapolated linearly from {args.count} '
-                              f'(measured); training time was measured on {args.count} pairs only and grows with '
+                              f'(measured, the last worker count, start-up included); training time was measured on {args.count} pairs only and grows with '
                               'the set size, so it is not extrapolated')
         print(json.dumps(result) if args.json else json.dumps(result, indent=2))
     finally:

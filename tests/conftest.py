@@ -119,3 +119,29 @@ def _spin_until(executor, condition, timeout):
             return True
         executor.spin_once(timeout_sec=0.05)
     return condition()
+
+
+def require_loopback_only():
+    """Fail unless this runs under tools/ros-isolated: a network namespace holding nothing but `lo`, so
+    no Ray process a test starts can be reached from, or reach, outside."""
+    import socket
+    others = sorted(name for _, name in socket.if_nameindex() if name != 'lo')
+    if others:
+        pytest.fail(f'Ray tests must run under tools/ros-isolated (use ./test.sh): interfaces {others} are up')
+
+
+def ray_environment():
+    """Environment for the Ray processes the tests start: a token of this test session's own (one per
+    session: Ray keeps the first token it reads in the process), no usage reports."""
+    return {'RAY_USAGE_STATS_ENABLED': '0', 'RAY_AUTH_MODE': 'token', 'RAY_AUTH_TOKEN': _RAY_TOKEN}
+
+
+_RAY_TOKEN = __import__('secrets').token_hex(16)
+
+
+@pytest.fixture
+def ray_loopback(monkeypatch):
+    """A test that starts Ray: loopback only (`require_loopback_only`), `ray_environment` set."""
+    require_loopback_only()
+    for key, value in ray_environment().items():
+        monkeypatch.setenv(key, value)

@@ -80,7 +80,7 @@ def test_sampler_rejects_unknown_muscle():
         ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES, config)
 
 
-def test_generation_resumes_without_duplicates(tmp_path):
+def test_generation_resumes_without_duplicates(tmp_path, ray_loopback):
     from face_controller.dataset import generate, load
     folder = tmp_path / 'ds'
     first = generate(folder, count=6, seed=3, workers=1, width=192, height=192, progress=False, chunk=3)
@@ -103,7 +103,7 @@ def test_generation_resumes_without_duplicates(tmp_path):
         generate(folder, count=6, seed=4, workers=1, width=192, height=192, progress=False, chunk=3)
 
 
-def test_generation_refuses_to_resume_under_other_config(tmp_path, monkeypatch):
+def test_generation_refuses_to_resume_under_other_config(tmp_path, monkeypatch, ray_loopback):
     import shutil
     from face_controller.dataset import generate
     from neuroface.paths import config_dir

@@ -18,7 +18,6 @@ Resuming skips complete chunks, so an interrupted run neither duplicates nor cor
 is refused when the settings or any of those config files differ from the ones recorded.
 """
 import json
-import multiprocessing
 import platform
 from pathlib import Path
 
@@ -43,7 +42,7 @@ def _chunk_files(folder):
 
 
 class _Worker:
-    """One per process: its own face model, GL context and extractor (one GL context per process)."""
+    """One per worker process (a Ray actor): its own face model, GL context and extractor (one GL context per process)."""
     pipeline = None
     settle_iterations = None
 
@@ -55,7 +54,8 @@ class _Worker:
         cls.pipeline = FacePipeline(width, height)
 
     @classmethod
-    def run_chunk(cls, job):
+    def make_chunk(cls, job):
+        """The arrays of chunk `job` = (folder, chunk, size, seed, count), made from rest."""
         folder, chunk, size, seed, count = job
         from face_controller.expressions import ExpressionSampler
         pipeline = cls.pipeline
@@ -77,11 +77,16 @@ class _Worker:
                                ('aus', result.au_vector()), ('pose', result.pose_euler),
                                ('success', result.success), ('inverted', inverted[i])):
                 rows[key].append(value)
-        path = _chunk_path(folder, chunk)
-        partial = path.with_name(path.stem + '.part.npz')
-        np.savez(partial, **{k: np.array(v) for k, v in rows.items()})
-        partial.replace(path)
-        return chunk, stop - start, int(np.sum(rows['success']))
+        return {k: np.array(v) for k, v in rows.items()}
+
+
+def _write_chunk(job, rows):
+    """Write one chunk under a temporary name and rename it: a chunk file is complete or absent."""
+    folder, chunk = job[0], job[1]
+    path = _chunk_path(folder, chunk)
+    partial = path.with_name(path.stem + '.part.npz')
+    np.savez(partial, **rows)
+    partial.replace(path)
 
 
 def _config_digests():
@@ -118,8 +123,11 @@ def _versions():
     return versions
 
 
-def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, progress=True, chunk=CHUNK):
-    """Fill `folder` up to `count` samples; returns a summary dict (counts, failures)."""
+def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, progress=True, chunk=CHUNK,
+             address=None):
+    """Fill `folder` up to `count` samples; returns a summary dict (counts, failures).  The chunks are made
+    on Ray (face_controller.ray_engine): an embedded local Ray with `workers` workers (default: every core),
+    or the cluster at `address` (HOST:PORT or 'auto'; default workers: its CPUs)."""
     from tqdm import tqdm
     from face_controller.expressions import EXPRESSIONS
     folder = Path(folder)
@@ -136,20 +144,20 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     metadata.update({'actuator_names': probe['actuator_names'], 'au_names': probe['au_names'],
                      'versions': _versions(), 'expressions': list(EXPRESSIONS)})
     meta_path.write_text(json.dumps(metadata, indent=1))
-    workers = workers or multiprocessing.cpu_count()
     jobs = [(str(folder), c, chunk, seed, count) for c in todo]
     bar = tqdm(total=count, initial=count - sum(min(chunk, count - c * chunk) for c in todo), unit='sample',
                disable=not progress, desc='generate')
-    if jobs:
-        context = multiprocessing.get_context('spawn')
-        with context.Pool(workers, initializer=_Worker.init, initargs=(width, height)) as pool:
-            for _, n, _ in pool.imap_unordered(_Worker.run_chunk, jobs):
-                bar.update(n)
+    used, lost = 0, 0
+    if jobs:  # one bar across every worker of every node, moved as the driver writes each chunk
+        from face_controller.ray_engine import run_chunks
+        used, lost = run_chunks(jobs, (width, height), _write_chunk, workers, address,
+                          on_chunk=lambda job, rows: bar.update(len(rows['index'])))
     bar.close()
     data = load(folder)
     summary = {'samples': int(len(data['index'])), 'detected': int(data['success'].sum()),
                'not_detected': int((~data['success']).sum()), 'folded': int((data['inverted'] > 0).sum()),
-               'chunks_generated_now': len(todo)}
+               'chunks_generated_now': len(todo), 'workers': used,
+               'workers_lost': lost}
     metadata['summary'] = summary
     meta_path.write_text(json.dumps(metadata, indent=1))
     return summary

@@ -1,12 +1,17 @@
 """Generate (AUs, activations) training pairs from the face model itself: sample activations of the
-six basic expressions, simulate, render, and read the AUs back with our own extractor. Resumable."""
+six basic expressions, simulate, render, and read the AUs back with our own extractor. Resumable. The
+chunks are made on Ray: an embedded local Ray (every core) or an existing cluster (--address)."""
 
 
 def add_arguments(parser):
     parser.add_argument('output', nargs='?', default='out/dataset', help='data set folder (default: out/dataset)')
     parser.add_argument('--count', type=int, default=6000, help='number of samples (default 6000)')
     parser.add_argument('--seed', type=int, default=0)
-    parser.add_argument('--workers', type=int, default=None, help='processes (default: every core)')
+    parser.add_argument('--workers', type=int, default=None,
+                        help="worker processes (default: every core, or with --address every CPU of the cluster)")
+    parser.add_argument('--address', default=None, metavar='HOST:PORT|auto',
+                        help="an existing Ray cluster to generate on ('auto': the one started on this machine with "
+                             "`ray start`); default: an embedded local Ray bound to 127.0.0.1")
     parser.add_argument('--size', type=int, default=None,
                         help='render width = height in pixels (default: config/face_controller/generation.yaml)')
 
@@ -19,6 +24,8 @@ def run(args):
     size = args.size or int(load_config('face_controller/generation.yaml')['render_size'])
     if args.count < 1:
         raise ValueError(f'--count must be >= 1, got {args.count}')
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f'--workers must be >= 1, got {args.workers}')
     summary = generate(args.output, args.count, args.seed, args.workers, size, size,
-                       progress=sys.stderr.isatty())
+                       progress=sys.stderr.isatty(), address=args.address)
     print(json.dumps(summary))
