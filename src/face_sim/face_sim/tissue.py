@@ -5,435 +5,21 @@ a rigid jaw, and a quasi-static local/global solver with one factored matrix (Li
 Units: cm, head frame (x to the subject's left, y up, z forward).  `FaceModel.step(a)` advances one
 video frame warm-started from the last; `FaceModel.settle(a)` iterates to equilibrium.
 """
-import numba
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
+from .anti_inversion import anti_invert, node_limit_ratio, prism_fix
+from .constraints import enforce_constraints
 from .mesh import (LEFT_EYE, LOWER_INNER_LIP, N_LANDMARKS, RIGHT_EYE, UPPER_INNER_LIP, INNER_LIPS,
-                   build_surface, vertex_normals)
+                   build_surface)
 from .muscles import ACTUATOR_NAMES, N_MUSCLES, MuscleSet, load_muscle_config
+from .tissue_forces import membrane_rhs, muscle_rhs, spring_rhs, volume_rhs
 
 
 def load_tissue_config():
     from neuroface.paths import load_config
     return load_config('face/tissue.yaml')
-
-
-@numba.njit(cache=True, nogil=True)
-def _spring_rhs(x_all, spring_i, spring_j, stiffness, rest, n_free, rhs):
-    """Local step: project every spring onto its rest length, accumulate k * d into the right-hand side
-    (and k * x_j for springs to fixed skull nodes)."""
-    for s in range(len(spring_i)):
-        i = spring_i[s]
-        j = spring_j[s]
-        dx = x_all[i, 0] - x_all[j, 0]
-        dy = x_all[i, 1] - x_all[j, 1]
-        dz = x_all[i, 2] - x_all[j, 2]
-        length = np.sqrt(dx * dx + dy * dy + dz * dz)
-        f = stiffness[s] * rest[s] / max(length, 1e-9)
-        rhs[i, 0] += f * dx
-        rhs[i, 1] += f * dy
-        rhs[i, 2] += f * dz
-        if j < n_free:
-            rhs[j, 0] -= f * dx
-            rhs[j, 1] -= f * dy
-            rhs[j, 2] -= f * dz
-        else:
-            k = stiffness[s]
-            rhs[i, 0] += k * x_all[j, 0]
-            rhs[i, 1] += k * x_all[j, 1]
-            rhs[i, 2] += k * x_all[j, 2]
-
-
-@numba.njit(cache=True, nogil=True)
-def _membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, rhs):
-    """Epidermis membrane term (projective dynamics triangle strain, Bouaziz et al. 2014): each
-    triangle's edges are projected onto the closest rotation of their rest shape in the plane normal to a
-    reference direction; the rotation is proper, so the target is never an inverted triangle."""
-    for t in range(len(triangles)):
-        a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
-        n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-        # tangent frame (t1, t2) perpendicular to the reference normal
-        if abs(n0) < 0.9:
-            t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
-        else:
-            t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
-        norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
-        t1x /= norm; t1y /= norm; t1z /= norm
-        t2x = n1 * t1z - n2 * t1y
-        t2y = n2 * t1x - n0 * t1z
-        t2z = n0 * t1y - n1 * t1x
-        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
-        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
-        # current edges in the tangent frame: 2 x 2 matrix [[u1, u2], [v1, v2]]
-        u1 = e1x * t1x + e1y * t1y + e1z * t1z
-        v1 = e1x * t2x + e1y * t2y + e1z * t2z
-        u2 = e2x * t1x + e2y * t1y + e2z * t1z
-        v2 = e2x * t2x + e2y * t2y + e2z * t2z
-        m = rest_2d_inv[t]
-        f00 = u1 * m[0, 0] + u2 * m[1, 0]
-        f01 = u1 * m[0, 1] + u2 * m[1, 1]
-        f10 = v1 * m[0, 0] + v2 * m[1, 0]
-        f11 = v1 * m[0, 1] + v2 * m[1, 1]
-        # closest proper 2D rotation to F: the unit vector along (f00 + f11, f10 - f01)
-        rc, rs = f00 + f11, f10 - f01
-        rn = np.sqrt(rc * rc + rs * rs)
-        if rn > 1e-300:
-            co, si = rc / rn, rs / rn
-        else:
-            co, si = 1.0, 0.0
-        w = weight[t]
-        for k in range(3):
-            if k == 0:
-                i, j, ru, rv = a, b, rest_2d[t, 0, 0], rest_2d[t, 0, 1]
-            elif k == 1:
-                i, j, ru, rv = b, c, rest_2d[t, 1, 0], rest_2d[t, 1, 1]
-            else:
-                i, j, ru, rv = c, a, rest_2d[t, 2, 0], rest_2d[t, 2, 1]
-            du = co * ru - si * rv
-            dv = si * ru + co * rv
-            # edge target (x_j - x_i) = du * t1 + dv * t2 plus the current normal component
-            ex = x[j, 0] - x[i, 0]
-            ey = x[j, 1] - x[i, 1]
-            ez = x[j, 2] - x[i, 2]
-            hn = ex * n0 + ey * n1 + ez * n2
-            dx = du * t1x + dv * t2x + hn * n0
-            dy = du * t1y + dv * t2y + hn * n1
-            dz = du * t1z + dv * t2z + hn * n2
-            rhs[j, 0] += w * dx
-            rhs[j, 1] += w * dy
-            rhs[j, 2] += w * dz
-            rhs[i, 0] -= w * dx
-            rhs[i, 1] -= w * dy
-            rhs[i, 2] -= w * dz
-
-
-@numba.njit(cache=True, nogil=True)
-def _muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weights, layer_share, n_surface, rhs):
-    """Muscle forces: mimetic muscles insert into the dermis, so each zone node's force is shared over
-    its three layers (`layer_share`, epidermis..fascia); this keeps the thin lip tissue from shearing
-    its layers past each other (inside-out prisms) under strong lip muscles."""
-    for e in range(len(rows) * 3):
-        layer = e % 3
-        e3 = e // 3
-        m = rows[e3]
-        a = activation[m]
-        if a <= 0.0 or layer_share[layer] <= 0.0:
-            continue
-        i = layer * n_surface + nodes[e3]
-        g = a * force[m] * weights[e3] * layer_share[layer]
-        dx = point[m, 0] - x[i, 0]
-        dy = point[m, 1] - x[i, 1]
-        dz = point[m, 2] - x[i, 2]
-        if kind[m] == 0:
-            norm = np.sqrt(dx * dx + dy * dy + dz * dz)
-            g /= max(norm, 1e-9)
-            rhs[i, 0] += g * dx
-            rhs[i, 1] += g * dy
-            rhs[i, 2] += g * dz
-        else:
-            # toward the centre (weighted per axis), saturating within `scale` of it so the
-            # explicit force stays Lipschitz and the fixed-point iteration stable
-            px = pull[m, 0] * dx
-            py = pull[m, 1] * dy
-            pz = pull[m, 2] * dz
-            g /= np.sqrt(px * px + py * py + pz * pz + scale[m] * scale[m])
-            rhs[i, 0] += g * px
-            rhs[i, 1] += g * py
-            rhs[i, 2] += g * pz
-
-
-@numba.njit(cache=True, nogil=True)
-def _volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
-    """Volume preservation: each prism (a surface triangle from epidermis down to fascia) whose volume
-    changed is pushed back along its normal, epidermis nodes one way and fascia nodes the other."""
-    fo = 2 * n_surface
-    for t in range(len(prisms)):
-        a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
-        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
-        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
-        nx = e1y * e2z - e1z * e2y
-        ny = e1z * e2x - e1x * e2z
-        nz = e1x * e2y - e1y * e2x
-        f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
-        f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
-        nx += f1y * f2z - f1z * f2y
-        ny += f1z * f2x - f1x * f2z
-        nz += f1x * f2y - f1y * f2x
-        hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
-        hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
-        hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
-        volume = 0.25 * (nx * hx + ny * hy + nz * hz)
-        norm = np.sqrt(nx * nx + ny * ny + nz * nz)
-        # relative volume change, bounded so a badly distorted prism cannot blow up
-        g = stiffness * min(max((rest_volume[t] - volume) / volume_scale[t], -1.0), 1.0) / max(norm, 1e-12) / 3.0
-        for v in (a, b, c):
-            rhs[v, 0] += g * nx
-            rhs[v, 1] += g * ny
-            rhs[v, 2] += g * nz
-            rhs[fo + v, 0] -= g * nx
-            rhs[fo + v, 1] -= g * ny
-            rhs[fo + v, 2] -= g * nz
-
-
-@numba.njit(cache=True, nogil=True)
-def _constrain(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radius, eye_node, lid_side, eye_line,
-               sphere_eye, n_surface):
-    """Skull non-penetration for every layer; the lids do not cross their closing line; eyeball
-    non-penetration for the nodes around each eye (`sphere_eye`), each kept outside its own radius
-    (`eye_radius`, layer x node): a node below its minimum height is lifted back to it along the normal."""
-    for layer in range(3):
-        gap = min_gap[layer]
-        for i in range(n_surface):
-            v = layer * n_surface + i
-            if has_skull[i]:
-                h = ((x[v, 0] - skull[i, 0]) * skull_normal[i, 0] + (x[v, 1] - skull[i, 1]) * skull_normal[i, 1]
-                     + (x[v, 2] - skull[i, 2]) * skull_normal[i, 2])
-                if h < gap:
-                    for d in range(3):
-                        x[v, d] += (gap - h) * skull_normal[i, d]
-            e = eye_node[i]
-            if e >= 0:
-                if lid_side[i] > 0 and x[v, 1] < eye_line[e]:
-                    x[v, 1] = eye_line[e]
-                elif lid_side[i] < 0 and x[v, 1] > eye_line[e]:
-                    x[v, 1] = eye_line[e]
-            e = sphere_eye[i]
-            if e >= 0:
-                r = eye_radius[layer, i]
-                dx = x[v, 0] - eye_centre[e, 0]
-                dy = x[v, 1] - eye_centre[e, 1]
-                dz = x[v, 2] - eye_centre[e, 2]
-                dist = np.sqrt(dx * dx + dy * dy + dz * dz)
-                if dist < r and dz > -0.5 * r:
-                    s = r / max(dist, 1e-9)
-                    x[v, 0] = eye_centre[e, 0] + dx * s
-                    x[v, 1] = eye_centre[e, 1] + dy * s
-                    x[v, 2] = eye_centre[e, 2] + dz * s
-
-
-FULL_SWEEP_EVERY = 10
-
-
-@numba.njit(cache=True, nogil=True)
-def _anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, release, sweeps, node_normal,
-                 rest_thickness, min_thickness, max_shear, n_surface):
-    """Anti-inversion projection (position-based strain limiting): (1) a triangle whose signed area about
-    its reference normal drops below `min_ratio` x rest is moved, in its tangent plane, toward the closest
-    proper rotation of its rest shape about its centroid (normal components kept) until its area is
-    `release` x that limit; Gauss-Seidel sweeps settle neighbours; (0, first) each epidermis node is kept
-    `min_thickness` x its rest depth above its fascia node along the surface normal and slides over it by
-    at most `max_shear` x that depth, so no prism turns inside out (min_thickness <= -1 skips this part).
-    Returns fixes made."""
-    fixes = 0
-    fo = 2 * n_surface
-    for i in range(n_surface):
-        nx, ny, nz = node_normal[i, 0], node_normal[i, 1], node_normal[i, 2]
-        h = (x[i, 0] - x[fo + i, 0]) * nx + (x[i, 1] - x[fo + i, 1]) * ny + (x[i, 2] - x[fo + i, 2]) * nz
-        need = min_thickness * rest_thickness[i]
-        if h < need:
-            d = 0.5 * (need - h)
-            x[i, 0] += d * nx; x[i, 1] += d * ny; x[i, 2] += d * nz
-            x[fo + i, 0] -= d * nx; x[fo + i, 1] -= d * ny; x[fo + i, 2] -= d * nz
-            h = need
-            fixes += 1
-        # shear limit: the skin slides over the fascia by at most max_shear x its rest depth
-        tx = x[i, 0] - x[fo + i, 0] - h * nx
-        ty = x[i, 1] - x[fo + i, 1] - h * ny
-        tz = x[i, 2] - x[fo + i, 2] - h * nz
-        shear = np.sqrt(tx * tx + ty * ty + tz * tz)
-        limit = max_shear * rest_thickness[i]
-        if shear > limit and min_thickness > -1.0:
-            f = 0.5 * (shear - limit) / shear
-            x[i, 0] -= f * tx; x[i, 1] -= f * ty; x[i, 2] -= f * tz
-            x[fo + i, 0] += f * tx; x[fo + i, 1] += f * ty; x[fo + i, 2] += f * tz
-            fixes += 1
-    # Gauss-Seidel sweeps: a sweep over every triangle, then sweeps over the ones found folded so far,
-    # with another full sweep every FULL_SWEEP_EVERY sweeps or when the folded ones all pass
-    n_tri = len(triangles)
-    seen = np.zeros(n_tri, dtype=np.bool_)
-    active = np.empty(n_tri, dtype=np.int64)
-    n_active = 0
-    full = True
-    p = np.empty((3, 2))        # per-triangle scratch: rest corners, current corners, corner moves
-    q = np.empty((3, 2))
-    g = np.empty((3, 2))
-    release_ratio = min(release * min_ratio, 1.0)
-    for sweep in range(sweeps):
-        changed = 0
-        full = full or sweep % FULL_SWEEP_EVERY == 0
-        for k in range(n_tri if full else n_active):
-            t = k if full else active[k]
-            a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
-            n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-            e1x = x[b, 0] - x[a, 0]; e1y = x[b, 1] - x[a, 1]; e1z = x[b, 2] - x[a, 2]
-            e2x = x[c, 0] - x[a, 0]; e2y = x[c, 1] - x[a, 1]; e2z = x[c, 2] - x[a, 2]
-            area = 0.5 * ((e1y * e2z - e1z * e2y) * n0 + (e1z * e2x - e1x * e2z) * n1 + (e1x * e2y - e1y * e2x) * n2)
-            if area >= min_ratio * rest_area[t]:
-                continue
-            changed += 1
-            if not seen[t]:
-                seen[t] = True
-                active[n_active] = t
-                n_active += 1
-            if abs(n0) < 0.9:
-                t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
-            else:
-                t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
-            norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
-            t1x /= norm; t1y /= norm; t1z /= norm
-            t2x = n1 * t1z - n2 * t1y
-            t2y = n2 * t1x - n0 * t1z
-            t2z = n0 * t1y - n1 * t1x
-            # rest vertex positions in 2D relative to vertex a: 0, e1, -e3 (rest_2d rows are edges ab, bc, ca)
-            p[0, 0] = 0.0; p[0, 1] = 0.0
-            p[1, 0] = rest_2d[t, 0, 0]; p[1, 1] = rest_2d[t, 0, 1]
-            p[2, 0] = -rest_2d[t, 2, 0]; p[2, 1] = -rest_2d[t, 2, 1]
-            pcu = (p[0, 0] + p[1, 0] + p[2, 0]) / 3.0
-            pcv = (p[0, 1] + p[1, 1] + p[2, 1]) / 3.0
-            cx = (x[a, 0] + x[b, 0] + x[c, 0]) / 3.0
-            cy = (x[a, 1] + x[b, 1] + x[c, 1]) / 3.0
-            cz = (x[a, 2] + x[b, 2] + x[c, 2]) / 3.0
-            # current positions in 2D about the centroid; best rotation (2D Procrustes)
-            s00 = 0.0; s01 = 0.0
-            vs = (a, b, c)
-            for k in range(3):
-                v = vs[k]
-                dx = x[v, 0] - cx; dy = x[v, 1] - cy; dz = x[v, 2] - cz
-                q[k, 0] = dx * t1x + dy * t1y + dz * t1z
-                q[k, 1] = dx * t2x + dy * t2y + dz * t2z
-                ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
-                s00 += ru * q[k, 0] + rv * q[k, 1]
-                s01 += ru * q[k, 1] - rv * q[k, 0]
-            ang = np.arctan2(s01, s00)
-            co, si = np.cos(ang), np.sin(ang)
-            # move toward that target only as far as the area needs (to `release` x the limit): a full
-            # reset is a jump that the next global solve undoes, and the two never settle
-            for k in range(3):
-                ru = p[k, 0] - pcu; rv = p[k, 1] - pcv
-                g[k, 0] = co * ru - si * rv - q[k, 0]
-                g[k, 1] = si * ru + co * rv - q[k, 1]
-            e1u, e1v = q[1, 0] - q[0, 0], q[1, 1] - q[0, 1]
-            e2u, e2v = q[2, 0] - q[0, 0], q[2, 1] - q[0, 1]
-            d1u, d1v = g[1, 0] - g[0, 0], g[1, 1] - g[0, 1]
-            d2u, d2v = g[2, 0] - g[0, 0], g[2, 1] - g[0, 1]
-            # 2 x area along the blend: c0 + c1 s + c2 s^2, s in [0, 1]
-            c0 = e1u * e2v - e1v * e2u - 2.0 * release_ratio * rest_area[t]
-            c1 = e1u * d2v - e1v * d2u + d1u * e2v - d1v * e2u
-            c2 = d1u * d2v - d1v * d2u
-            s = 1.0
-            if abs(c2) > 1e-14:
-                disc = c1 * c1 - 4.0 * c2 * c0
-                if disc >= 0.0:
-                    root = np.sqrt(disc)
-                    for cand in ((-c1 - root) / (2.0 * c2), (-c1 + root) / (2.0 * c2)):
-                        if 0.0 < cand < s:
-                            s = cand
-            elif abs(c1) > 1e-14 and 0.0 < -c0 / c1 < 1.0:
-                s = -c0 / c1
-            for k in range(3):
-                v = vs[k]
-                du = s * g[k, 0]
-                dv = s * g[k, 1]
-                x[v, 0] += du * t1x + dv * t2x
-                x[v, 1] += du * t1y + dv * t2y
-                x[v, 2] += du * t1z + dv * t2z
-        fixes += changed
-        if changed == 0:
-            if full:
-                break
-            full = True
-        else:
-            full = False
-    return fixes
-
-
-@numba.njit(cache=True, nogil=True)
-def _prism_fix(x, prisms, checked, reference_normal, rest_volume, rest_rate, min_ratio, sweeps, max_step, n_surface,
-               along_area):
-    """A checked prism (epidermis triangle over its fascia triangle) whose volume fell below `min_ratio` x
-    rest is re-inflated: its epidermis corners move out and its fascia corners in along the triangle's
-    reference normal (rigid translations, so neither triangle changes shape), at most `max_step`.  A prism
-    turned too far from that normal for this to help is skipped, or, with `along_area`, moved the same way
-    along the sum of its two triangles' area vectors, the direction in which its volume grows fastest."""
-    fo = 2 * n_surface
-    fixes = 0
-    for sweep in range(sweeps):
-        changed = 0
-        for t in range(len(prisms)):
-            if not checked[t]:
-                continue
-            a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
-            e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
-            e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
-            f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
-            f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
-            # volume = (s . h) / 4, s the sum of the two triangles' doubled area vectors, h the centroid offset
-            sx = e1y * e2z - e1z * e2y + f1y * f2z - f1z * f2y
-            sy = e1z * e2x - e1x * e2z + f1z * f2x - f1x * f2z
-            sz = e1x * e2y - e1y * e2x + f1x * f2y - f1y * f2x
-            hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
-            hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
-            hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
-            volume = 0.25 * (sx * hx + sy * hy + sz * hz)
-            target = min_ratio * rest_volume[t]
-            if volume >= target:
-                continue
-            if along_area:
-                norm = np.sqrt(sx * sx + sy * sy + sz * sz)
-                if norm < 1e-12:
-                    continue
-                ux, uy, uz, rate = sx / norm, sy / norm, sz / norm, 0.5 * norm
-            else:
-                ux, uy, uz = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-                rate = 0.5 * (sx * ux + sy * uy + sz * uz)     # volume gained per unit of (two-sided) move
-                if rate < 0.25 * rest_rate[t]:                  # too tilted for a move along the normal to help
-                    continue
-            d = min((target - volume) / rate * 1.05, max_step)    # bounded: a nearly flat prism cannot explode
-            for v in (a, b, c):
-                x[v, 0] += d * ux; x[v, 1] += d * uy; x[v, 2] += d * uz
-                x[fo + v, 0] -= d * ux; x[fo + v, 1] -= d * uy; x[fo + v, 2] -= d * uz
-            changed += 1
-        fixes += changed
-        if changed == 0:
-            break
-    return fixes
-
-
-@numba.njit(cache=True, nogil=True)
-def _node_limit_ratio(x, triangles, reference_normal, layer_rest_area, checked, rest_volume, limit, n_surface):
-    """Per surface node, the smallest ratio over the elements it belongs to (its triangle in each of the
-    three layers, and the prism a checked triangle spans) of that element's signed area or volume to
-    `limit` x rest: below 1, the shown pass must fix it."""
-    ratio = np.full(n_surface, np.inf)
-    fo = 2 * n_surface
-    for t in range(len(triangles)):
-        a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
-        nx, ny, nz = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-        for layer in range(3):
-            o = layer * n_surface
-            e1x, e1y, e1z = x[o + b, 0] - x[o + a, 0], x[o + b, 1] - x[o + a, 1], x[o + b, 2] - x[o + a, 2]
-            e2x, e2y, e2z = x[o + c, 0] - x[o + a, 0], x[o + c, 1] - x[o + a, 1], x[o + c, 2] - x[o + a, 2]
-            area = 0.5 * ((e1y * e2z - e1z * e2y) * nx + (e1z * e2x - e1x * e2z) * ny + (e1x * e2y - e1y * e2x) * nz)
-            r = area / (limit * layer_rest_area[layer, t])
-            for v in (a, b, c):
-                if r < ratio[v]:
-                    ratio[v] = r
-        if checked[t]:      # the prism's volume, as in _prism_fix
-            volume = 0.0
-            for d in range(3):
-                d1, d2 = (d + 1) % 3, (d + 2) % 3
-                s = ((x[b, d1] - x[a, d1]) * (x[c, d2] - x[a, d2]) - (x[b, d2] - x[a, d2]) * (x[c, d1] - x[a, d1])
-                     + (x[fo + b, d1] - x[fo + a, d1]) * (x[fo + c, d2] - x[fo + a, d2])
-                     - (x[fo + b, d2] - x[fo + a, d2]) * (x[fo + c, d1] - x[fo + a, d1]))
-                h = (x[a, d] + x[b, d] + x[c, d] - x[fo + a, d] - x[fo + b, d] - x[fo + c, d]) / 3.0
-                volume += s * h
-            r = 0.25 * volume / (limit * rest_volume[t])
-            for v in (a, b, c):
-                if r < ratio[v]:
-                    ratio[v] = r
-    return ratio
 
 
 def _smoothstep(t):
@@ -760,19 +346,19 @@ class FaceModel:
         for k in range(iterations):
             x_all[:self.n_free] = self.x
             rhs = np.zeros((self.n_free, 3))
-            _spring_rhs(x_all, self.spring_i, self.spring_j, self.stiffness, self.rest_length, self.n_free, rhs)
-            _membrane_rhs(self.x, self.triangles, self.rest_2d_inv, self.rest_2d, self.reference_normals,
+            spring_rhs(x_all, self.spring_i, self.spring_j, self.stiffness, self.rest_length, self.n_free, rhs)
+            membrane_rhs(self.x, self.triangles, self.rest_2d_inv, self.rest_2d, self.reference_normals,
                           self.membrane_weight, rhs)
             m = self.muscles
-            _muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
+            muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
                         m.nodes, m.weights, self.muscle_layer_share, n, rhs)
-            _volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
+            volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
             x_new = self.lu.solve(rhs)
             if k >= 1:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
             self._apply_blink(x_new, activation)
-            _constrain(x_new, self.skull, self.skull_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
+            enforce_constraints(x_new, self.skull, self.skull_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, self.sphere_eye, n)
             # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
             # only the frame's final iterate needs it (the next frame starts from it)
@@ -784,19 +370,19 @@ class FaceModel:
         return change
 
     def _project_inversions(self, x_new, shown=False):
-        """Anti-inversion projection of one iterate (see _anti_invert and _prism_fix); `shown`: the stricter
+        """Anti-inversion projection of one iterate (see anti_invert and prism_fix); `shown`: the stricter
         pass of the surface shown (see _show), with its own area limit and more rounds."""
         n = self.n_surface
         min_ratio, release, sweeps, thickness, max_shear = self.anti_inversion
         ratio = self.shown_min_area_ratio if shown else min_ratio
         for layer in (2, 1):        # thickness once (first call), then the deeper layers' triangles
-            _anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
+            anti_invert(x_new, self.layer_triangles[layer], self.reference_normals, self.layer_rest_2d[layer],
                          self.layer_rest_area[layer], ratio, release, sweeps, self.skull_normal_now, self.rest_thickness,
                          thickness if layer == 2 else -1e9, max_shear, n)
         for _ in range(self.shown_rounds if shown else self.rounds):   # prisms and skin until neither needs a fix
-            fixed = _prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
+            fixed = prism_fix(x_new, self.prisms, self.checked_prisms, self.reference_normals, self.rest_volume,
                                self.rest_prism_rate, ratio, 10, 0.05, n, shown)
-            fixed += _anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
+            fixed += anti_invert(x_new, self.layer_triangles[0], self.reference_normals, self.layer_rest_2d[0],
                                   self.layer_rest_area[0], ratio, release, sweeps, self.skull_normal_now,
                                   self.rest_thickness, -1e9, max_shear, n)
             if fixed == 0:
@@ -839,7 +425,7 @@ class FaceModel:
         where the state no longer needs it the correction fades (to <0.01 cm within 60 frames)."""
         np.copyto(self.shown, self.x)
         if carry and self._shown_offset is not None:
-            ratio = _node_limit_ratio(self.x, self.prisms, self.reference_normals, self.layer_rest_area,
+            ratio = node_limit_ratio(self.x, self.prisms, self.reference_normals, self.layer_rest_area,
                                       self.checked_prisms, self.rest_volume, self.shown_min_area_ratio, self.n_surface)
             keep = 1.0 - _smoothstep((ratio - 1.0) / self.shown_carry_band)
             self.shown += (self.shown_carry * np.tile(keep, 3))[:, None] * self._shown_offset
