@@ -7,6 +7,8 @@ import sys
 import pytest
 from sensor_msgs.msg import Image, JointState
 
+from graph_runs import graph_children, run_graph_until
+
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 
@@ -15,24 +17,12 @@ def test_graph_command_renders_the_face(ros_node, asset, mode):
     renders, activations = [], []
     ros_node.create_subscription(Image, 'face/image', renders.append, 10)
     ros_node.create_subscription(JointState, 'face/muscle_activations', activations.append, 10)
-    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', str(asset('single_face.mp4')),
-                              '--loop', mode, '--duration', '60'], start_new_session=True,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        assert ros_node.spin_until(lambda: len(renders) >= 3 and len(activations) >= 3, timeout=50), \
-            f'{mode}: {len(renders)} renders, {len(activations)} activation messages'
-    finally:
-        os.killpg(graph.pid, signal.SIGINT)
-        try:
-            output, _ = graph.communicate(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(graph.pid, signal.SIGKILL)
-            for pid in graph_children():    # their inherited stdout would keep communicate() waiting
-                os.kill(pid, signal.SIGKILL)
-            output, _ = graph.communicate()
-    assert graph.returncode == 0, output[-2000:]
+    returncode, output, pid = run_graph_until(
+        ros_node, asset('single_face.mp4'), lambda: len(renders) >= 3 and len(activations) >= 3,
+        lambda: f'{mode}: {len(renders)} renders, {len(activations)} activation messages', options=(mode,))
+    assert returncode == 0, output[-2000:]
     with pytest.raises(ProcessLookupError):
-        os.killpg(graph.pid, 0)   # the whole process group is gone
+        os.killpg(pid, 0)   # the whole process group is gone
     assert not graph_children(), 'node processes left behind by neuroface graph'
 
 
@@ -60,20 +50,6 @@ def test_graph_command_stops_on_a_signal_though_started_with_sigint_ignored(ros_
             output, _ = graph.communicate()
     assert graph.returncode == 0, output[-2000:]
     assert not left_behind, 'node processes left behind by neuroface graph'
-
-
-def graph_children():
-    """Processes still running with a `neuroface graph` parameter file on their command line."""
-    found = []
-    for entry in os.listdir('/proc'):
-        if entry.isdigit():
-            try:
-                with open(f'/proc/{entry}/cmdline', 'rb') as handle:
-                    if b'neuroface-graph-' in handle.read():
-                        found.append(int(entry))
-            except OSError:
-                pass
-    return found
 
 
 def test_graph_source_takes_what_video_source_takes(tmp_path, asset):
@@ -107,20 +83,8 @@ def test_graph_command_on_an_image_folder(ros_node, tmp_path, asset):
         JointState, 'face/action_units',
         lambda m: found.append(dict(zip(m.name, m.position))['success'] > 0.5), 10)
     ros_node.create_subscription(Image, 'face/image', renders.append, 10)
-    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', str(folder), '--loop',
-                              '--duration', '60'], start_new_session=True,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        assert ros_node.spin_until(lambda: sum(found) >= 3 and len(renders) >= 3, timeout=50), \
-            f'{sum(found)} frames with a face, {len(renders)} renders'
-    finally:
-        os.killpg(graph.pid, signal.SIGINT)
-        try:
-            output, _ = graph.communicate(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(graph.pid, signal.SIGKILL)
-            for pid in graph_children():
-                os.kill(pid, signal.SIGKILL)
-            output, _ = graph.communicate()
-    assert graph.returncode == 0, output[-2000:]
+    returncode, output, _ = run_graph_until(
+        ros_node, folder, lambda: sum(found) >= 3 and len(renders) >= 3,
+        lambda: f'{sum(found)} frames with a face, {len(renders)} renders')
+    assert returncode == 0, output[-2000:]
     assert not graph_children(), 'node processes left behind by neuroface graph'

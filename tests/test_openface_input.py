@@ -393,28 +393,19 @@ def test_graph_driven_by_an_openface_csv(ros_node, tmp_path, mode, started):
     """`neuroface graph --source openface:FILE.csv`: the replay stands in for the camera and au_extractor,
     and the expression controller and the simulator act on its AUs."""
     import os
-    import signal
     from sensor_msgs.msg import Image, JointState
+    from graph_runs import run_graph_until
     rows = openface_rows(40, fps=20.0)
     path = write_csv(tmp_path / 'graph.csv', rows)
     aus, activations, renders = [], [], []
     ros_node.create_subscription(JointState, 'face/action_units', aus.append, 50)
     ros_node.create_subscription(JointState, 'face/muscle_activations', activations.append, 50)
     ros_node.create_subscription(Image, 'face/image', renders.append, 10)
-    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', f'openface:{path}', '--loop',
-                              mode, '--duration', '60'], start_new_session=True,
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        assert ros_node.spin_until(lambda: len(renders) >= 3 and len(activations) >= 3 and len(aus) >= 10, timeout=50), \
-            f'{len(aus)} AU messages, {len(activations)} activation messages, {len(renders)} renders'
-    finally:
-        os.killpg(graph.pid, signal.SIGINT)
-        try:
-            output, _ = graph.communicate(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(graph.pid, signal.SIGKILL)
-            output, _ = graph.communicate()
-    assert graph.returncode == 0, output[-2000:]
+    returncode, output, pid = run_graph_until(
+        ros_node, f'openface:{path}', lambda: len(renders) >= 3 and len(activations) >= 3 and len(aus) >= 10,
+        lambda: f'{len(aus)} AU messages, {len(activations)} activation messages, {len(renders)} renders',
+        options=(mode,))
+    assert returncode == 0, output[-2000:]
     assert started in output, output[-2000:]   # no au_extractor: the replay publishes the AUs (reflex counted composed)
     table = {tuple(float(r[f'{au}_r']) for au in AU_NAMES) for r in rows}
     assert all(tuple(m.position[:17]) in table for m in aus), 'face/action_units must be the CSV rows'
@@ -422,4 +413,4 @@ def test_graph_driven_by_an_openface_csv(ros_node, tmp_path, mode, started):
     answered = [m for m in activations if (m.header.stamp.sec, m.header.stamp.nanosec) in stamps]
     assert answered, 'the expression controller answers the replayed frames, with their stamps'
     with pytest.raises(ProcessLookupError):
-        os.killpg(graph.pid, 0)
+        os.killpg(pid, 0)
