@@ -63,4 +63,9 @@ grep -q 'neuroface-env.sh' "$ACT" || echo '. "$VIRTUAL_ENV/bin/neuroface-env.sh"
 say "fetching models and media (sha256-checked)"
 "$VPY" -m neuroface.cli fetch-assets --quiet
 
+# 5. Compile the face's and the neck's numba kernels into their caches (a first graph run would otherwise
+#    spend its first seconds compiling while its source already plays)
+say "compiling the numba kernels (first run: about 15 s)"
+"$VPY" -m neuroface.warm_up
+
 say "done. Activate with: source .venv/bin/activate"
