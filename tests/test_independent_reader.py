@@ -86,3 +86,37 @@ def test_evaluate_with_openface_scores_what_openface_sees(tmp_path, asset):
     ours = neuroface('evaluate', folder, '-o', tmp_path / 'ev_ours', '--json')
     ours_entry = json.loads(ours.stdout.strip().splitlines()[-1])['inputs'][str(folder)]
     assert ours_entry['neutral_face_baseline'] != entry['neutral_face_baseline']   # another reader's figures
+
+
+def test_transfer_refuses_a_missing_openface_binary_before_any_work(tmp_path, asset):
+    missing = tmp_path / 'nowhere' / 'FeatureExtraction'
+    done = neuroface('transfer', asset('happy.jpg'), '-o', tmp_path / 'out', '--reader', f'openface:{missing}')
+    assert done.returncode == 2
+    assert f'OpenFace FeatureExtraction {missing}: no such file' in done.stderr
+    assert not (tmp_path / 'out').exists()
+
+
+@needs_openface
+@pytest.mark.slow
+def test_transfer_reads_both_halves_of_a_video_with_openface(tmp_path, asset):
+    out = tmp_path / 'out'
+    done = neuroface('transfer', asset('single_face.mp4'), '-o', out, '--max-frames', 24, '--reader', f'openface:{OPENFACE}')
+    assert done.returncode == 0, done.stderr[-2000:]
+    reading = json.loads((out / 'summary.json').read_text())['independent_reader']
+    assert reading['mode'].startswith('video') and reading['frames'] == 24
+    assert reading['faces_on_both_sides'] >= 20, 'OpenFace finds the face in the source and in avatar.mp4'
+    assert set(reading['au_correlation']) == set(AU_NAMES)
+    assert 0.0 <= reading['au_mse']['mean_mse'] < 0.2
+
+
+@needs_openface
+def test_transfer_reads_both_halves_of_stills_with_openface(tmp_path, asset):
+    folder = tmp_path / 'stills'
+    folder.mkdir()
+    for name in ('happy.jpg', 'surprise.jpg'):
+        shutil.copy(asset(name), folder / name)
+    done = neuroface('transfer', folder, '-o', tmp_path / 'out', '--reader', f'openface:{OPENFACE}')
+    assert done.returncode == 0, done.stderr[-2000:]
+    reading = json.loads((tmp_path / 'out' / 'summary.json').read_text())['independent_reader']
+    assert reading['mode'].startswith('stills') and reading['frames'] == 2 and reading['faces_on_both_sides'] == 2
+    assert 'AU12' in reading['au_mse']['per_au_mse']

@@ -219,6 +219,47 @@ def write_outputs(out, result, names, still, side_path, avatar_path=None, source
     return summary
 
 
+def read_both_halves(binary, frames, video, avatar_path, renders=None):
+    """Both halves of a transfer read by OpenFace (face_perception.openface_reader): a video source and
+    `avatar_path` with `-f` (its dynamic models, landmarks tracked), otherwise the source `frames()` and the
+    renders (`renders`, or avatar_path's frames) as stills.  Per-AU r and MSE over the frames with a face on
+    both sides, and the median r over the AUs."""
+    from face_controller.evaluation import mse_table
+    from face_perception.action_units import AU_NAMES
+    from face_perception.openface_reader import (au_matrix, read_frames_with_openface,
+                                                 read_video_with_openface)
+    if video is not None:
+        source, source_ok = au_matrix(read_video_with_openface(binary, video))
+        avatar, avatar_ok = au_matrix(read_video_with_openface(binary, avatar_path))
+        mode = 'video (-f, dynamic AU models)'
+    else:
+        if renders is None:
+            import cv2
+            capture = cv2.VideoCapture(str(avatar_path))
+            renders = []
+            while True:
+                ok, bgr = capture.read()
+                if not ok:
+                    break
+                renders.append(np.ascontiguousarray(bgr[:, :, ::-1]))
+        source, source_ok = au_matrix(read_frames_with_openface(binary, list(frames())))
+        avatar, avatar_ok = au_matrix(read_frames_with_openface(binary, renders))
+        mode = 'stills (-fdir, static AU models)'
+    n = len(avatar)                       # a video source may run on past --max-frames
+    both = source_ok[:n] & avatar_ok
+    result = {'reader': f'openface:{binary}', 'mode': mode, 'frames': int(n), 'faces_on_both_sides': int(both.sum())}
+    if both.sum() >= 1:
+        src, dst = source[:n][both], avatar[both]
+        result['au_mse'] = mse_table(src, dst)
+        if both.sum() >= 2:
+            r = {au: (round(float(np.corrcoef(src[:, k], dst[:, k])[0, 1]), 3)
+                      if src[:, k].std() > 0 and dst[:, k].std() > 0 else None) for k, au in enumerate(AU_NAMES)}
+            result['au_correlation'] = r
+            values = [v for v in r.values() if v is not None]
+            result['median_au_correlation'] = round(float(np.median(values)), 3) if values else None
+    return result
+
+
 def plot_au_curves(path, t, source, transferred, aus=('AU01', 'AU04', 'AU06', 'AU12', 'AU25', 'AU26')):
     import matplotlib
     matplotlib.use('Agg')

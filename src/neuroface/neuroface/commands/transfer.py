@@ -20,6 +20,11 @@ def add_arguments(parser):
     parser.add_argument('--aus', default=None, metavar='FILE.csv',
                         help="drive the network with the AUs and head pose (pose_Rx/Ry/Rz) of this OpenFace CSV of "
                              "the input, one row per frame, instead of our extractor's reading of the source")
+    parser.add_argument('--reader', default=None, metavar='openface:PATH',
+                        help='also read both halves with OpenFace 2.x FeatureExtraction at PATH (built outside the '
+                             'project with ../shared/tools/build-openface.sh): the source and avatar.mp4 of a video '
+                             'in video mode, stills and bag frames as stills; per-AU r and MSE in summary.json under '
+                             'independent_reader')
 
 
 def is_bag(spec):
@@ -68,6 +73,8 @@ def run(args):
     if args.aus and args.neutral:
         raise ValueError('--neutral is for our extractor reading the source; with --aus the source AUs come from the CSV')
     neutral = neutral_from_image(args.neutral, '--neutral')
+    from face_controller.evaluation import parse_reader
+    reader = parse_reader(args.reader)   # a missing or broken binary is refused before any work
     frames, fps, still = open_frames(args.input, args.max_frames)
     if args.aus:
         source_results = source_results_from_csv(args.aus, args.input, fps, still, args.max_frames)
@@ -92,5 +99,14 @@ def run(args):
     summary = write_outputs(args.output, result, transfer.network.actuator_names, still, side_by_side.path,
                             side_by_side.avatar_path, source_aus_from=args.aus or 'neuroface extractor')
     seconds['write'] = time.perf_counter() - started
+    if reader is not None:
+        from pathlib import Path
+        from neuroface.transfer import read_both_halves
+        started = time.perf_counter()
+        video = None if still or is_bag(args.input) else args.input
+        summary['independent_reader'] = read_both_halves(reader.binary, frames, video, side_by_side.avatar_path,
+                                                         side_by_side.renders if still else None)
+        (Path(args.output) / 'summary.json').write_text(json.dumps(summary, indent=1))
+        seconds['independent_reader'] = time.perf_counter() - started
     summary['seconds'] = {stage: round(value, 2) for stage, value in seconds.items()}
     print(json.dumps({k: v for k, v in summary.items() if not isinstance(v, dict) or k == 'seconds'}))
