@@ -88,3 +88,23 @@ def test_graph_command_on_an_image_folder(ros_node, tmp_path, asset):
         lambda: f'{sum(found)} frames with a face, {len(renders)} renders')
     assert returncode == 0, output[-2000:]
     assert not graph_children(), 'node processes left behind by neuroface graph'
+
+
+@pytest.mark.parametrize('mode', ['--processes', '--one-process'])
+def test_graph_command_replays_a_bag(ros_node, tmp_path, asset, mode):
+    """`--source bag:DIR` in both modes: composed in one process, bag_replay plays from its timer like any
+    node (it once played only from its own main loop, so composed it published nothing)."""
+    bag = tmp_path / 'bag'
+    made = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'bag', 'from-video', str(asset('single_face.mp4')),
+                           str(bag)], capture_output=True, text=True)
+    assert made.returncode == 0, made.stderr[-2000:]
+    found, renders = [], []
+    ros_node.create_subscription(
+        JointState, 'face/action_units',
+        lambda m: found.append(dict(zip(m.name, m.position))['success'] > 0.5), 10)
+    ros_node.create_subscription(Image, 'face/image', renders.append, 10)
+    returncode, output, _ = run_graph_until(
+        ros_node, f'bag:{bag}', lambda: sum(found) >= 3 and len(renders) >= 3,
+        lambda: f'{mode}: {sum(found)} frames with a face, {len(renders)} renders', options=(mode,))
+    assert returncode == 0, output[-2000:]
+    assert not graph_children(), 'node processes left behind by neuroface graph'

@@ -5,8 +5,8 @@ Optionally publishes /clock (rosgraph_msgs/Clock) from the bag's timestamps for 
 import importlib
 import time
 
-import rclpy
 from builtin_interfaces.msg import Time
+from rclpy.clock import Clock as RosClock, ClockType
 from rclpy.exceptions import ParameterUninitializedException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -31,6 +31,9 @@ def message_class(msgtype):
 
 def to_time(nanoseconds):
     return Time(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
+
+
+LINGER_S = 0.2
 
 
 class BagReplay(Node):
@@ -90,10 +93,23 @@ class BagReplay(Node):
         self.started_at = None        # time.monotonic() of bag start_ns in the current schedule
         self.next_clock_ns = None
         self.finished = False
+        self.ended_at = None          # time.monotonic() when the timer stopped at the bag's end
         self.get_logger().info(
             f'replaying {self.bag} ({self.info.storage}, {self.info.message_count} messages, '
             f'{self.info.duration_s:.2f} s) at rate {self.rate:g} on {", ".join(self.publishers_by_topic)}'
             + (' with /clock' if self.clock_publisher else ''))
+        # playback runs from a steady-clock timer re-armed for the next message, so the node plays in any
+        # executor: its own process, or composed with the others by `neuroface graph --one-process`
+        self.timer = self.create_timer(0.001, self.timer_callback, clock=RosClock(clock_type=ClockType.STEADY_TIME))
+
+    def timer_callback(self):
+        wait = self.play_due()
+        if wait is None:        # the bag has ended (or could not be read)
+            self.timer.cancel()
+            self.ended_at = time.monotonic()
+            return
+        self.timer.timer_period_ns = max(int(wait * 1e9), 200_000)
+        self.timer.reset()
 
     def _qos(self, offered):
         wanted = self.get_parameter('reliability').value
@@ -188,9 +204,10 @@ def main(args=None):
     stop = ros_lifecycle.init(args)
     node = ros_lifecycle.build('bag_replay', BagReplay, (BagError, ValueError))
     try:
-        while not stop.is_set() and not (node.finished and node.get_parameter('shutdown_on_end').value):
-            wait = node.play_due()
-            rclpy.spin_once(node, timeout_sec=0.1 if wait is None else min(wait, 0.1))
+        # with shutdown_on_end, spin on for LINGER_S after the last message so that DDS delivers it before
+        # the publishers are destroyed
+        ros_lifecycle.spin(node, stop, finished=lambda: node.get_parameter('shutdown_on_end').value and
+                           node.ended_at is not None and time.monotonic() - node.ended_at > LINGER_S)
     finally:
         ros_lifecycle.close(node)
 
