@@ -4,6 +4,8 @@ limit ratios that the pass of the surface shown reads (see FaceModel._show)."""
 import numba
 import numpy as np
 
+from .tissue_forces import tangent_frame
+
 
 FULL_SWEEP_EVERY = 10
 
@@ -69,15 +71,7 @@ def anti_invert(x, triangles, reference_normal, rest_2d, rest_area, min_ratio, r
                 seen[t] = True
                 active[n_active] = t
                 n_active += 1
-            if abs(n0) < 0.9:
-                t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
-            else:
-                t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
-            norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
-            t1x /= norm; t1y /= norm; t1z /= norm
-            t2x = n1 * t1z - n2 * t1y
-            t2y = n2 * t1x - n0 * t1z
-            t2z = n0 * t1y - n1 * t1x
+            t1x, t1y, t1z, t2x, t2y, t2z = tangent_frame(n0, n1, n2)
             # rest vertex positions in 2D relative to vertex a: 0, e1, -e3 (rest_2d rows are edges ab, bc, ca)
             p[0, 0] = 0.0; p[0, 1] = 0.0
             p[1, 0] = rest_2d[t, 0, 0]; p[1, 1] = rest_2d[t, 0, 1]

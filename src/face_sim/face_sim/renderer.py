@@ -74,7 +74,6 @@ def _install_single_sample_framebuffer(renderer):
     """pyrender renders into a 4x multisample framebuffer and blits it, then reads depth too; one
     single-sample framebuffer read back colour-only costs a fraction of that on llvmpipe."""
     from OpenGL import GL
-    from pyrender.constants import RenderFlags
 
     def configure(self=renderer):
         if self._main_fb_dims != (self.viewport_width, self.viewport_height):
@@ -120,9 +119,7 @@ class FaceRenderer:
     def __init__(self, width=256, height=256, model=None, config=None):
         import pyrender
         import trimesh
-        from .mesh import build_surface
         from .texture import paint_skin_texture
-        from .tissue import load_tissue_config
         self.width, self.height = int(width), int(height)
         if self.width < 16 or self.height < 16:
             raise ValueError(f'image size {width}x{height} is too small (at least 16x16)')
@@ -243,27 +240,31 @@ class FaceRenderer:
         adjacency = sp.csr_matrix((ones, (np.r_[edges[:, 0], edges[:, 1]], np.r_[edges[:, 1], edges[:, 0]])), shape=(n, n))
         self._neighbour_mean = sp.diags(1.0 / np.maximum(np.asarray(adjacency.sum(axis=1)).ravel(), 1)) @ adjacency
         rest = self.model.rest_skin
-        self._rest_area = self._vertex_area(rest)
-        self._rest_concavity = self._concavity(rest, self._normals(rest))
+        cross = self._triangle_cross(rest)
+        self._rest_area = self._vertex_area(cross)
+        self._rest_concavity = self._concavity(rest, self._normals(cross))
 
-    def _normals(self, vertices):
+    def _triangle_cross(self, vertices):
+        """Each triangle's edge cross product (its normal times twice its area), shared by normals and areas."""
         t = self.triangles
-        normals = self._incidence @ np.cross(vertices[t[:, 1]] - vertices[t[:, 0]], vertices[t[:, 2]] - vertices[t[:, 0]])
+        return np.cross(vertices[t[:, 1]] - vertices[t[:, 0]], vertices[t[:, 2]] - vertices[t[:, 0]])
+
+    def _normals(self, cross):
+        normals = self._incidence @ cross
         return normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
 
-    def _vertex_area(self, vertices):
-        t = self.triangles
-        return self._incidence @ np.linalg.norm(np.cross(vertices[t[:, 1]] - vertices[t[:, 0]],
-                                                         vertices[t[:, 2]] - vertices[t[:, 0]]), axis=1)
+    def _vertex_area(self, cross):
+        return self._incidence @ np.linalg.norm(cross, axis=1)
 
     def _concavity(self, vertices, normals):
         """Height of the neighbours' mean above each vertex along its normal (cm): > 0 in a crease."""
         return np.einsum('ij,ij->i', self._neighbour_mean @ vertices - vertices, normals)
 
-    def fold_darkening(self, vertices, normals):
-        """Per-vertex darkening in [0, max_darkening) from compression and creasing against the rest face."""
+    def fold_darkening(self, vertices, normals, cross):
+        """Per-vertex darkening in [0, max_darkening) from compression and creasing against the rest face
+        (`cross`: `_triangle_cross(vertices)`)."""
         f = self._fold
-        compressed = np.maximum(1.0 - self._vertex_area(vertices) / self._rest_area - f['compression_dead_zone'], 0.0)
+        compressed = np.maximum(1.0 - self._vertex_area(cross) / self._rest_area - f['compression_dead_zone'], 0.0)
         creased = np.maximum(self._concavity(vertices, normals) - self._rest_concavity - f['crease_dead_zone_cm'], 0.0)
         dark = f['compression_gain'] * compressed + f['crease_gain'] * creased
         for _ in range(self._fold_passes):
@@ -318,8 +319,9 @@ class FaceRenderer:
             renderer.viewport_width, renderer.viewport_height = self.width, self.height
         self.camera.aspectRatio = self.width / self.height
         self._interleaved[:, 0:3] = vertices
-        normals = self._normals(vertices)
-        shade = 1.0 - self.fold_darkening(vertices, normals)
+        cross = self._triangle_cross(vertices)
+        normals = self._normals(cross)
+        shade = 1.0 - self.fold_darkening(vertices, normals, cross)
         self._interleaved[:, 5:8] = self._vertex_colours(normals @ head[:3, :3].T)[:, :3] * shade[:, None]
         primitive = self._face_primitive
         if primitive._in_context():

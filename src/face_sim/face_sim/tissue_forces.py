@@ -30,6 +30,18 @@ def spring_rhs(x_all, spring_i, spring_j, stiffness, rest, n_free, rhs):
             rhs[i, 2] += k * x_all[j, 2]
 
 
+@numba.njit(cache=True, nogil=True, inline='always')
+def tangent_frame(n0, n1, n2):
+    """Unit tangents (t1, t2) perpendicular to the unit normal n, t1 from the axis least along n."""
+    if abs(n0) < 0.9:
+        t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
+    else:
+        t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
+    norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
+    t1x /= norm; t1y /= norm; t1z /= norm
+    return t1x, t1y, t1z, n1 * t1z - n2 * t1y, n2 * t1x - n0 * t1z, n0 * t1y - n1 * t1x
+
+
 @numba.njit(cache=True, nogil=True)
 def membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, rhs):
     """Epidermis membrane term (projective dynamics triangle strain, Bouaziz et al. 2014): each
@@ -38,16 +50,7 @@ def membrane_rhs(x, triangles, rest_2d_inv, rest_2d, reference_normal, weight, r
     for t in range(len(triangles)):
         a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         n0, n1, n2 = reference_normal[t, 0], reference_normal[t, 1], reference_normal[t, 2]
-        # tangent frame (t1, t2) perpendicular to the reference normal
-        if abs(n0) < 0.9:
-            t1x, t1y, t1z = 1.0 - n0 * n0, -n0 * n1, -n0 * n2
-        else:
-            t1x, t1y, t1z = -n1 * n0, 1.0 - n1 * n1, -n1 * n2
-        norm = np.sqrt(t1x * t1x + t1y * t1y + t1z * t1z)
-        t1x /= norm; t1y /= norm; t1z /= norm
-        t2x = n1 * t1z - n2 * t1y
-        t2y = n2 * t1x - n0 * t1z
-        t2z = n0 * t1y - n1 * t1x
+        t1x, t1y, t1z, t2x, t2y, t2z = tangent_frame(n0, n1, n2)
         e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
         e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
         # current edges in the tangent frame: 2 x 2 matrix [[u1, u2], [v1, v2]]
