@@ -40,3 +40,14 @@ def run_graph_until(ros_node, source, seen, describe, options=(), timeout=50):
                 os.kill(pid, signal.SIGKILL)
             output, _ = graph.communicate()
     return graph.returncode, output, graph.pid
+
+
+def record_faces_and_renders(ros_node):
+    """Subscribe `ros_node` to face/action_units and face/image: (a list of per-frame `success` flags, a list
+    of rendered images), filled as messages arrive."""
+    from sensor_msgs.msg import Image, JointState
+    found, renders = [], []
+    ros_node.create_subscription(
+        JointState, 'face/action_units', lambda m: found.append(dict(zip(m.name, m.position))['success'] > 0.5), 10)
+    ros_node.create_subscription(Image, 'face/image', renders.append, 10)
+    return found, renders

@@ -7,7 +7,7 @@ import sys
 import pytest
 from sensor_msgs.msg import Image, JointState
 
-from graph_runs import graph_children, run_graph_until
+from graph_runs import graph_children, record_faces_and_renders, run_graph_until
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -78,11 +78,7 @@ def test_graph_command_on_an_image_folder(ros_node, tmp_path, asset):
     folder.mkdir()
     for name in ('happy.jpg', 'surprise.jpg'):
         shutil.copy(asset(name), folder / name)
-    found, renders = [], []
-    ros_node.create_subscription(
-        JointState, 'face/action_units',
-        lambda m: found.append(dict(zip(m.name, m.position))['success'] > 0.5), 10)
-    ros_node.create_subscription(Image, 'face/image', renders.append, 10)
+    found, renders = record_faces_and_renders(ros_node)
     returncode, output, _ = run_graph_until(
         ros_node, folder, lambda: sum(found) >= 3 and len(renders) >= 3,
         lambda: f'{sum(found)} frames with a face, {len(renders)} renders')
@@ -98,11 +94,7 @@ def test_graph_command_replays_a_bag(ros_node, tmp_path, asset, mode):
     made = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'bag', 'from-video', str(asset('single_face.mp4')),
                            str(bag)], capture_output=True, text=True)
     assert made.returncode == 0, made.stderr[-2000:]
-    found, renders = [], []
-    ros_node.create_subscription(
-        JointState, 'face/action_units',
-        lambda m: found.append(dict(zip(m.name, m.position))['success'] > 0.5), 10)
-    ros_node.create_subscription(Image, 'face/image', renders.append, 10)
+    found, renders = record_faces_and_renders(ros_node)
     returncode, output, _ = run_graph_until(
         ros_node, f'bag:{bag}', lambda: sum(found) >= 3 and len(renders) >= 3,
         lambda: f'{mode}: {sum(found)} frames with a face, {len(renders)} renders', options=(mode,))
