@@ -7,16 +7,15 @@ import numpy as np
 import pytest
 
 from neck_controller.evaluation import gravity_hold, push_response, step_response
-from neck_controller.model import build_model
-from neck_controller.muscles import HillMuscles
+from neck_controller.model import build_neck
 from neck_controller.reflex import ReflexController
 from neck_controller.simulation import NeckSimulation
 
 
 @pytest.fixture(scope='module')
 def built():
-    spec, model = build_model()
-    return spec, model, HillMuscles(spec, model)
+    neck = build_neck()
+    return neck.spec, neck.model, neck.muscles
 
 
 def test_model_has_24_dof_9_links_and_72_layered_muscles(built):

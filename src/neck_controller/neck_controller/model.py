@@ -128,8 +128,24 @@ def build_mjcf(spec):
 
 
 def build_model(spec=None):
-    """(spec, mujoco.MjModel) built from config at load time."""
+    """(spec, mujoco.MjModel) built from config at load time (the skeleton alone; see build_neck)."""
     import mujoco
     spec = spec or load_spec()
     model = mujoco.MjModel.from_xml_string(build_mjcf(spec))
     return spec, model
+
+
+@dataclass
+class NeckModel:
+    """One assembled neck: the spec read from config, its MuJoCo model and its muscle routing."""
+    spec: NeckSpec
+    model: object          # mujoco.MjModel
+    muscles: object        # muscles.HillMuscles bound to `model`
+
+
+def build_neck(model_cfg=None, muscle_cfg=None):
+    """The one place the neck is assembled: config/neck/*.yaml -> spec -> MJCF -> MjModel -> muscles.
+    The simulation, the voluntary controller, training and the standalone reflex node all call it."""
+    from .muscles import HillMuscles
+    spec, model = build_model(load_spec(model_cfg, muscle_cfg))
+    return NeckModel(spec, model, HillMuscles(spec, model))

@@ -5,8 +5,7 @@ The simulator node will own one of these; tests and the benchmark use it directl
 """
 import numpy as np
 
-from .model import build_model, load_spec
-from .muscles import HillMuscles
+from .model import build_neck
 from .posture import euler_to_matrix, matrix_to_euler, matrix_to_quat
 from .reflex import ReflexController
 from .voluntary import VoluntaryController
@@ -18,11 +17,10 @@ class NeckSimulation:
         import mujoco
         from neuroface.paths import load_config
         self._mj = mujoco
-        self.spec = load_spec(model_cfg, muscle_cfg)
-        _, self.model = build_model(self.spec)
+        neck = build_neck(model_cfg, muscle_cfg)
+        self.spec, self.model, self.muscles = neck.spec, neck.model, neck.muscles
         self.data = mujoco.MjData(self.model)
         self.cfg = controller_cfg or load_config('neck/controller.yaml')
-        self.muscles = HillMuscles(self.spec, self.model)
         self.reflex = ReflexController()
         self.reflex.configure(self.muscles.names, self.muscles.strain, self.muscles.strain_rate, self.cfg['reflex'])
         self.reflex.activate()

@@ -11,14 +11,12 @@ import numpy as np
 def generate(n_samples, seed, range_deg, tone, regularisation, progress=None):
     """(inputs (n, 3) rad, activations (n, m), strains (n, m), residual torque max (n,))."""
     import mujoco
-    from .model import build_model, load_spec
-    from .muscles import HillMuscles
+    from .model import build_neck
     from .posture import PostureMap
     from .equilibrium import equilibrium_activations
-    spec = load_spec()
-    _, model = build_model(spec)
+    neck = build_neck()
+    spec, model, muscles = neck.spec, neck.model, neck.muscles
     data = mujoco.MjData(model)
-    muscles = HillMuscles(spec, model)
     posture_map = PostureMap(spec.rotation_share)
     rng = np.random.default_rng(seed)
     box = np.deg2rad([range_deg['yaw'], range_deg['pitch'], range_deg['roll']])

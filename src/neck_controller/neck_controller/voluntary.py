@@ -129,13 +129,10 @@ class VoluntaryController:
 def build_voluntary_controller(controller_cfg=None, network=None):
     """A configured, active VoluntaryController with its own copy of the model (for the node)."""
     from neuroface.paths import load_config
-    from .model import build_model, load_spec
-    from .muscles import HillMuscles
+    from .model import build_neck
     cfg = controller_cfg or load_config('neck/controller.yaml')
-    spec = load_spec()
-    _, model = build_model(spec)
-    muscles = HillMuscles(spec, model)
+    neck = build_neck()
     controller = VoluntaryController()
-    controller.configure(model, muscles, spec.rotation_share, cfg['voluntary'], network=network)
+    controller.configure(neck.model, neck.muscles, neck.spec.rotation_share, cfg['voluntary'], network=network)
     controller.activate()
-    return controller, spec
+    return controller, neck.spec

@@ -17,11 +17,8 @@ class ReflexControllerNode(Node):
         from neuroface.paths import load_config
         cfg = load_config('neck/controller.yaml')['reflex']
         if controller is None:
-            from neck_controller.model import build_model, load_spec
-            from neck_controller.muscles import HillMuscles
-            spec = load_spec()
-            _, model = build_model(spec)
-            muscles = HillMuscles(spec, model)
+            from neck_controller.model import build_neck
+            muscles = build_neck().muscles
             controller = ReflexController()
             controller.configure(muscles.names, muscles.strain, muscles.strain_rate, cfg)
             controller.activate()
