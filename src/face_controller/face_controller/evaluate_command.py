@@ -42,6 +42,7 @@ def run(args):
 
     import cv2
     import numpy as np
+    from tqdm import tqdm
 
     from face_controller.evaluation import evaluate_set, parse_reader, side_by_side
     from face_controller.face_pipeline import FacePipeline
@@ -58,9 +59,10 @@ def run(args):
     out.mkdir(parents=True, exist_ok=True)
     openface = openface_sources(args.inputs, args.aus) if args.aus else {}
     report = {}
-    for spec in args.inputs:
+    progress = sys.stderr.isatty()   # bars on a terminal only: logs and pipes get the report alone
+    for spec in tqdm(args.inputs, desc='evaluate', unit='input', disable=not progress or len(args.inputs) < 2):
         frames = [f.rgb for f in open_source(spec)]
-        results = openface[spec].results if spec in openface else extract_rows(spec, progress=False)[1]
+        results = openface[spec].results if spec in openface else extract_rows(spec, progress=progress)[1]
         keep = [i for i, r in enumerate(results) if r.success]
         if args.max_frames and len(keep) > args.max_frames:
             keep = [keep[int(i)] for i in np.linspace(0, len(keep) - 1, args.max_frames).round()]
@@ -69,10 +71,12 @@ def run(args):
             continue
         source_aus = np.array([results[i].au_vector() for i in keep])
         entry, activations = evaluate_set(source_aus, network, pipeline, settle_iterations=settle_iterations,
-                                          reader=reader, source_images=[frames[i] for i in keep])
+                                          reader=reader, source_images=[frames[i] for i in keep], progress=progress)
         entry['source_frames'], entry['frames_with_face'] = len(results), sum(r.success for r in results)
         entry['source_aus_from'] = str(openface[spec].path) if spec in openface else 'neuroface extractor'
-        renders = [pipeline.render(a, settle_iterations=settle_iterations) for a in activations['normalized_with_jaw']]
+        renders = [pipeline.render(a, settle_iterations=settle_iterations)
+                   for a in tqdm(activations['normalized_with_jaw'], desc='render grid', unit='render',
+                                 disable=not progress, leave=False)]
         grid = side_by_side([frames[i] for i in keep], renders)
         grid_path = out / f'{Path(spec).name}_grid.png'
         cv2.imwrite(str(grid_path), grid[:, :, ::-1])

@@ -61,9 +61,11 @@ class ExtractorReader:
     def __init__(self, extractor):
         self.extractor = extractor
 
-    def read(self, images):
+    def read(self, images, progress=False):
         """(AUs (n, 17), success (n,)) of RGB images."""
-        results = [self.extractor.extract(image) for image in images]
+        from tqdm import tqdm
+        results = [self.extractor.extract(image)
+                   for image in tqdm(images, desc='read renders', unit='image', disable=not progress, leave=False)]
         return (np.array([r.au_vector() for r in results]).reshape(len(results), len(AU_NAMES)),
                 np.array([r.success for r in results], bool))
 
@@ -77,7 +79,7 @@ class OpenFaceReader:
         self.binary = check_binary(binary)
         self.name = f'openface:{binary}'
 
-    def read(self, images):
+    def read(self, images, progress=False):   # one OpenFace call: nothing to count
         from face_perception.openface_reader import au_matrix, read_frames_with_openface
         return au_matrix(read_frames_with_openface(self.binary, images))
 
@@ -93,7 +95,7 @@ def parse_reader(spec):
 
 
 def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterations=None, reader=None,
-                 source_images=None):
+                 source_images=None, progress=False):
     """Render the transfer of every source AU vector under each variant and score it.
 
     The transfer is driven by `source_aus` whichever reader scores it. The scores compare
@@ -103,12 +105,19 @@ def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterat
     it finds a face on both sides are scored. `settle_iterations` should match the training data's
     (config/face_controller/generation.yaml), so that the network is judged on renders like those it learnt
     from."""
+    from tqdm import tqdm
     report, renders, images = {}, {}, {}
+    bar = tqdm(total=len(variants) * len(source_aus), desc='render transfers', unit='render', disable=not progress,
+               leave=False)
     for name, (normalize, use_jaw) in variants.items():
         activations = transfer_activations(source_aus, network, normalize, use_jaw)
         pipeline.model.reset()
-        images[name] = [pipeline.render(a, settle_iterations=settle_iterations) for a in activations]
+        images[name] = []
+        for a in activations:
+            images[name].append(pipeline.render(a, settle_iterations=settle_iterations))
+            bar.update()
         renders[name] = activations
+    bar.close()
     # what no transfer at all scores: the neutral face against every source frame; each variant's skill
     # is measured against it
     pipeline.model.reset()
@@ -121,7 +130,7 @@ def evaluate_set(source_aus, network, pipeline, variants=VARIANTS, settle_iterat
     batch = list(source_images) if reads_source else []
     for name in variants:
         batch += images[name]
-    aus, found = reader.read(batch + [neutral_image])     # one call: OpenFace starts once
+    aus, found = reader.read(batch + [neutral_image], progress=progress)     # one call: OpenFace starts once
     if reads_source:
         source, source_found = aus[:n], found[:n]
         aus, found = aus[n:], found[n:]

@@ -34,8 +34,13 @@ def _init_ray(address, workers):
     os.environ.setdefault('RAY_USAGE_STATS_ENABLED', '0')   # no usage reports from a generate run
     import logging
     import ray
+    from neuroface import quiet
     if ray.is_initialized():
         return False
+    # Ray says on every start that it uses a token it found (the cluster set-up of the README relies on
+    # one); its warning when authentication is off still shows
+    quiet.hide_log_messages('ray._private.authentication.authentication_token_setup',
+                            'Token authentication is enabled for this Ray cluster')
     options = {'logging_level': logging.WARNING, 'log_to_driver': False, 'configure_logging': True}
     if address:
         try:

@@ -3,6 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from neuroface import quiet
 from neuroface.assets import face_landmarker_model
 
 
@@ -29,8 +30,9 @@ class FaceLandmarker:
     def __init__(self, running_mode='image', max_faces=4, model_path=None, min_detection_confidence=0.5):
         if running_mode not in ('image', 'video'):
             raise ValueError(f"running_mode must be 'image' or 'video', got {running_mode!r}")
-        import mediapipe as mp
-        from mediapipe.tasks.python import BaseOptions, vision
+        with quiet.native_start_up():   # absl / TF Lite start-up lines on fd 2 (NEUROFACE_VERBOSE=1 shows them)
+            import mediapipe as mp
+            from mediapipe.tasks.python import BaseOptions, vision
         self._mp = mp
         self.running_mode = running_mode
         options = vision.FaceLandmarkerOptions(
@@ -41,7 +43,8 @@ class FaceLandmarker:
             output_face_blendshapes=True,
             output_facial_transformation_matrixes=True,
         )
-        self._landmarker = vision.FaceLandmarker.create_from_options(options)
+        with quiet.native_start_up():
+            self._landmarker = vision.FaceLandmarker.create_from_options(options)
         self._last_timestamp_ms = -1
 
     def detect(self, rgb, timestamp_ms=None):

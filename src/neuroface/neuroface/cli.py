@@ -29,10 +29,16 @@ def build_parser():
     parser = argparse.ArgumentParser(
         prog='neuroface',
         description='Transfer facial expressions and head movements onto a biomechanical face-head-neck model.')
+    verbose_help = "show third-party libraries' start-up output (MediaPipe, TF Lite, protobuf warnings)"
+    parser.add_argument('-v', '--verbose', action='store_true', help=verbose_help)
+    # the same option after the subcommand (`neuroface demo --verbose`); SUPPRESS keeps the top-level value
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument('-v', '--verbose', action='store_true', default=argparse.SUPPRESS, help=verbose_help)
     sub = parser.add_subparsers(dest='command', metavar='COMMAND')
     for name, (module_name, help_text) in sorted(COMMANDS.items()):
         module = importlib.import_module(module_name)
-        command_parser = sub.add_parser(name, help=help_text, description=(module.__doc__ or help_text).strip())
+        command_parser = sub.add_parser(name, help=help_text, description=(module.__doc__ or help_text).strip(),
+                                        parents=[common])
         module.add_arguments(command_parser)
         command_parser.set_defaults(_module=module)
     return parser
@@ -41,6 +47,10 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
+    from neuroface import quiet
+    if args.verbose:
+        quiet.set_verbose(True)   # inherited by graph nodes and Ray workers
+    quiet.quiet_warnings()
     if args.command is None:
         parser.print_help()
         return 0

@@ -52,6 +52,16 @@ def open_frames(spec, max_frames=None):
     return (lambda: (f.rgb for f in islice(open_source(spec), limit))), source.fps, is_still_input(spec)
 
 
+def frame_count(spec, max_frames=None):
+    """Frames the input will give (None where its container does not say: a bag, a camera)."""
+    from face_perception.frame_sources import open_source
+    if is_bag(spec):
+        return None
+    source = open_source(spec)
+    total = getattr(source, 'frame_count', None) or len(getattr(source, 'paths', [])) or None
+    return min(total, max_frames) if total and max_frames else total
+
+
 def source_results_from_csv(csv_path, spec, fps, still, max_frames=None):
     """FaceResults of the source from an OpenFace CSV, checked against every frame of the input (a
     video's timestamps against its frame rate; a bag's rate is estimated, so its timestamps are not)."""
@@ -76,11 +86,15 @@ def run(args):
     from face_controller.evaluation import parse_reader
     reader = parse_reader(args.reader)   # a missing or broken binary is refused before any work
     frames, fps, still = open_frames(args.input, args.max_frames)
+    progress = sys.stderr.isatty()   # bars on a terminal only: logs and pipes get the summary alone
     if args.aus:
         source_results = source_results_from_csv(args.aus, args.input, fps, still, args.max_frames)
     else:
+        from tqdm import tqdm
         with AUExtractor(running_mode='image' if still else 'video', neutral=neutral) as extractor:
-            source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps) for i, f in enumerate(frames())]
+            source_results = [extractor.extract(f, timestamp_ms=i * 1000.0 / fps)
+                              for i, f in enumerate(tqdm(frames(), total=frame_count(args.input, args.max_frames),
+                                                         desc='source AUs', unit='frame', disable=not progress))]
     if not source_results:
         raise ValueError(f'{args.input}: no frames')
     seconds['read_and_source_aus'] = time.perf_counter() - started
@@ -91,7 +105,7 @@ def run(args):
     seconds['set_up'] = time.perf_counter() - started
     started = time.perf_counter()
     side_by_side = SideBySideWriter(args.output, fps, still)
-    result = transfer.run(frames(), source_results, fps, still=still, progress=sys.stderr.isatty(),
+    result = transfer.run(frames(), source_results, fps, still=still, progress=progress,
                           on_pair=side_by_side.add)
     side_by_side.close()
     seconds['read_simulate_render_read_back'] = time.perf_counter() - started
