@@ -28,19 +28,28 @@ if [ ! -x .venv/bin/python ]; then
 fi
 VPY="$ROOT/.venv/bin/python"
 stamp=".venv/.requirements.sha256"
-want="$(cat requirements.txt src/*/setup.py src/neuroface/pyproject.toml | sha256sum | cut -d' ' -f1)"
+want="$(cat requirements.txt requirements-no-deps.txt src/*/setup.py src/neuroface/pyproject.toml | sha256sum | cut -d' ' -f1)"
+# this machine's pip config names optional local index folders and warns for each one missing
+quiet_pip() { "$VPY" -m pip "$@" 2> >(grep -v "is ignored: it is neither a file nor a directory" >&2); }
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   say "installing pinned dependencies (first run: a few minutes)"
-  # this machine's pip config names optional local index folders and warns for each one missing
-  quiet_pip() { "$VPY" -m pip "$@" 2> >(grep -v "is ignored: it is neither a file nor a directory" >&2); }
   quiet_pip install -q --upgrade pip
   quiet_pip install -q -r requirements.txt
+  quiet_pip install -q --no-deps -r requirements-no-deps.txt   # mediapipe without the GUI OpenCV (see the file)
   quiet_pip install -q --no-deps --no-build-isolation \
     -e src/neuroface -e src/face_perception -e src/face_sim -e src/face_controller -e src/neck_controller
   echo "$want" > "$stamp"
 else
   say "dependencies up to date"
 fi
+# One OpenCV, headless. A venv made before (or mediapipe installed with its dependencies) also holds the GUI
+# build: both own the same cv2/ files, so uninstalling it breaks cv2 until the headless build is reinstalled.
+if "$VPY" -m pip show -q opencv-contrib-python >/dev/null 2>&1; then
+  say "removing the GUI OpenCV build (opencv-contrib-python); keeping opencv-contrib-python-headless"
+  quiet_pip uninstall -q -y opencv-contrib-python
+  quiet_pip install -q --no-deps --force-reinstall "$(grep -E '^opencv-contrib-python-headless==' requirements.txt)"
+fi
+"$VPY" tools/check_opencv.py
 
 # 3. ament index: make the venv a prefix that ros2 run / launch_ros can search.
 "$VPY" tools/ament_register.py --prefix "$ROOT/.venv" src/face_perception src/face_sim src/face_controller src/neck_controller
