@@ -23,6 +23,15 @@ STILLS = {'surprise.jpg': '0-f1-su-ph.jpg', 'happy.jpg': '0-f15-hao-ph.jpg', 'an
           'disgust.jpg': '45-m7-di-ph.jpg', 'single_face.jpg': 'single_face.jpg', 'multi_face.jpg': 'multi_face.jpg',
           'Image_with_alpha.png': 'Image_with_alpha.png', 'astronaut.png': 'astronaut.png'}
 VIDEOS = {'WolfgangLanger_Pexels.mp4': 'WolfgangLanger_Pexels.mp4', 'single_face.mp4': 'single_face.mp4'}
+# Who each reference input shows (decided by looking at the media), so that cross-validation can hold
+# out a person: a subject string in data/openface/sources.yaml equal to one here is the same person.
+REFERENCE_SUBJECTS = {'surprise.jpg': 'pyfeat_f1', 'happy.jpg': 'pyfeat_f15', 'anger.jpg': 'pyfeat_f13',
+                      'disgust.jpg': 'pyfeat_m7', 'single_face.jpg': 'pyfeat_single_face_man',
+                      'multi_face.jpg': 'pyfeat_multi_face_widest', 'Image_with_alpha.png': 'pyfeat_bearded_man',
+                      'astronaut.png': 'eileen_collins', 'WolfgangLanger_Pexels.mp4': 'pexels_wolfgang_langer_woman',
+                      'single_face.mp4': 'pyfeat_door_man'}
+# OpenFace readings committed in the repository (more people; tools/openface_calibration_data.py made them)
+DATA_DIR = Path(__file__).resolve().parents[3] / 'data' / 'openface'
 
 
 def read_openface_rows(path):
@@ -30,23 +39,39 @@ def read_openface_rows(path):
     return read_openface_csv(path)
 
 
+def data_inputs(data_dir=None):
+    """(asset, OpenFace static-model CSV, running mode, subject) of each medium in data/openface/sources.yaml."""
+    data_dir = Path(data_dir or DATA_DIR)
+    media = yaml.safe_load((data_dir / 'sources.yaml').read_text())['media']
+    return [(m['asset'], data_dir / f"{m['asset']}.static.csv", 'image' if m['kind'] == 'still' else 'video',
+             str(m['subject'])) for m in media]
+
+
 def collect(reference_dir):
-    """(inputs, frames) -> list of dicts with our features, our pose and OpenFace's AUs/pose."""
+    """(inputs, frames) -> list of dicts with our features, our pose, OpenFace's AUs/pose and the subject
+    (who the input shows; inputs of one person share it): the reference inputs in `reference_dir` and
+    the media of data/openface/sources.yaml."""
     from face_perception.extractor import AUExtractor
     from face_perception.frame_sources import open_source
     from neuroface.assets import asset_path
     samples = []
-    jobs = [(a, r, 'image') for a, r in STILLS.items()] + [(a, r, 'video') for a, r in VIDEOS.items()]
-    for asset, ref_name, mode in jobs:
-        reference = read_openface_rows(reference_dir / f'{ref_name}.static.csv')
+    jobs = ([(a, reference_dir / f'{r}.static.csv', 'image', REFERENCE_SUBJECTS[a]) for a, r in STILLS.items()] +
+            [(a, reference_dir / f'{r}.static.csv', 'video', REFERENCE_SUBJECTS[a]) for a, r in VIDEOS.items()] +
+            data_inputs())
+    for asset, csv_path, mode, subject in jobs:
+        reference = read_openface_rows(csv_path)
         extractor = AUExtractor(running_mode=mode, face_selection='largest', mapping=False)
+        frames = 0
         for frame, row in zip(open_source(str(asset_path(asset))), reference):
+            frames += 1
             result = extractor.extract(frame.rgb, timestamp_ms=frame.timestamp * 1000)
             if not result.success or not row['success']:
                 continue
-            samples.append({'input': asset, 'frame': frame.index, 'features': result.features,
+            samples.append({'input': asset, 'subject': subject, 'frame': frame.index, 'features': result.features,
                             'pose': list(result.pose_euler), 'openface': row})
         extractor.close()
+        if frames != len(reference):
+            raise ValueError(f'{csv_path}: {len(reference)} OpenFace rows, {asset} has {frames} frames')
     return samples
 
 
