@@ -72,3 +72,65 @@ def test_face_mesh_marker_for_rviz(node_processes, ros_node):
     extent = points.max(axis=0) - points.min(axis=0)
     assert np.all(np.isfinite(points)) and 0.08 < extent.max() < 0.4, f'face extent {extent} m'
     assert stamp_seconds(markers[-1].header.stamp) > stamp_seconds(markers[0].header.stamp)
+
+
+def test_neck_markers_move_with_the_joint_states(node_processes, ros_node):
+    """/neck/markers: C7..C1 and the skull where the joint state of the same stamp puts them (checked
+    against MuJoCo's own kinematics of that joint state), turning with the head when a target is sent."""
+    import mujoco
+    from geometry_msgs.msg import QuaternionStamped
+    from visualization_msgs.msg import Marker, MarkerArray
+    from neck_controller.model import build_neck
+    from neck_controller.skeleton import NECK_TO_HEAD, NeckSkeleton
+    from neck_controller.posture import quat_to_matrix
+    joint_states, arrays = {}, []
+    ros_node.create_subscription(JointState, '/neck/joint_states',
+                                 lambda m: joint_states.__setitem__(stamp_seconds(m.header.stamp), m), 200)
+    ros_node.create_subscription(MarkerArray, '/neck/markers', arrays.append, 50)
+    target = ros_node.create_publisher(QuaternionStamped, '/head/target', 10)
+    node_processes.start('simulator', params={'mesh_rate_hz': 0.0, 'skeleton_rate_hz': 10.0})
+    node_processes.start('voluntary_controller')
+    assert ros_node.spin_until(lambda: len(arrays) >= 5, timeout=60), 'no /neck/markers'
+    first = arrays[-1]
+    assert [m.text for m in first.markers] == ['C7', 'C6', 'C5', 'C4', 'C3', 'C2', 'C1', 'skull']
+    assert all(m.header.frame_id == 'head' and m.ns == 'neck' for m in first.markers)
+    assert first.markers[-1].type == Marker.SPHERE and first.markers[0].type == Marker.CYLINDER
+    yaw = np.deg2rad(30.0)
+    message = QuaternionStamped()
+    message.quaternion.w, message.quaternion.z = np.cos(yaw / 2), np.sin(yaw / 2)
+    count = len(arrays)
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and len(arrays) < count + 20:   # 2 s of simulation
+        target.publish(message)
+        ros_node.spin_until(lambda: False, timeout=0.2)
+    assert len(arrays) >= count + 10, 'markers stopped'
+    neck = build_neck()
+    data = mujoco.MjData(neck.model)
+    skeleton = NeckSkeleton()
+    shapes = {shape.name: shape for shape in skeleton.shapes}
+    checked = 0
+    for array in arrays[-10:]:
+        state = joint_states.get(stamp_seconds(array.markers[0].header.stamp))
+        if state is None:
+            continue
+        index = {n: i for i, n in enumerate(state.name)}
+        data.qpos[:] = [state.position[index[n]] for n in neck.spec.joint_names]
+        mujoco.mj_kinematics(neck.model, data)
+        for marker in array.markers:
+            body = neck.model.body(marker.text).id
+            p = marker.pose.position
+            q = marker.pose.orientation
+            rotation = NECK_TO_HEAD.T @ quat_to_matrix((q.w, q.x, q.y, q.z))
+            np.testing.assert_allclose(rotation, data.xmat[body].reshape(3, 3), atol=1e-6)
+            # the marker's centre is the body's origin moved along its own axes (cylinder: half its height)
+            centre = NECK_TO_HEAD.T @ (np.array([p.x, p.y, p.z]) - skeleton.origin)
+            np.testing.assert_allclose(rotation.T @ (centre - data.xpos[body]), shapes[marker.text].centre, atol=1e-6)
+        checked += 1
+    assert checked >= 5, 'markers carry the stamp of a published joint state'
+    skull_then = quat_to_matrix([getattr(first.markers[-1].pose.orientation, a) for a in 'wxyz'])
+    skull_now = quat_to_matrix([getattr(arrays[-1].markers[-1].pose.orientation, a) for a in 'wxyz'])
+    turned = np.rad2deg(np.arccos(np.clip((np.trace(skull_now @ skull_then.T) - 1) / 2, -1, 1)))
+    assert 20.0 < turned < 40.0, f'the skull marker turned {turned:.1f} deg for a 30 deg yaw target'
+    c1_then = np.array([[m.pose.position.x, m.pose.position.y, m.pose.position.z] for m in first.markers])
+    c1_now = np.array([[m.pose.position.x, m.pose.position.y, m.pose.position.z] for m in arrays[-1].markers])
+    assert np.abs(c1_now - c1_then).max() > 0.002, 'the markers must move with the neck'

@@ -48,6 +48,13 @@ joints:
     C1: {flexion: -1.0}
     skull: {flexion: -2.0}
 
+# Where the neck sits in the face's `head` frame (x the subject's left, y up, z towards the viewer, cm, as
+# the face mesh): the skull joint (occipital condyles) at the all-zero posture, about 2 cm below and 1.5 cm
+# behind the jaw's pivot (config/face/tissue.yaml). Only for drawing the vertebrae beside the face
+# (the simulator's /neck/markers); the renderer turns the face about the head frame's origin.
+head_frame:
+  skull_joint_cm: [0.0, -1.7, -5.0]
+
 # How a head rotation is shared among the joints (fractions per axis, each column sums to 1).
 # Roughly half of axial rotation happens at C1-C2 (the C1 joint here: C1 over C2), flexion is
 # spread over all levels with a larger share at the occipital joint, lateral bending is carried by

@@ -1,5 +1,5 @@
 # simulator (face_sim): face tissue + neck multibody + renderer, reflex_controller composed into its
-# 4 kHz physics loop; publishes /clock, /neck/joint_states, face/image, face/mesh.
+# 4 kHz physics loop; publishes /clock, /neck/joint_states, /neck/markers, face/image, face/mesh.
 simulator:
   ros__parameters:
     use_sim_time: false      # the simulator owns /clock; it never follows it
@@ -8,6 +8,7 @@ simulator:
     real_time_factor: 1.0    # pace simulation to the wall clock; 0 = as fast as possible
     render_size: 256         # px, square
     mesh_rate_hz: 2.0        # face/mesh marker rate; 0 = off
+    skeleton_rate_hz: 10.0   # /neck/markers (C7..C1 + skull, MarkerArray) rate, simulation time; 0 = off
     frame_id: head
     max_sim_time: 0.0        # stop after this much simulation time (s); 0 = never
 reflex_controller:

@@ -5,7 +5,9 @@ the composed reflex_controller node being updated every step, paced to the wall 
 `/clock` and `/neck/joint_states` every tick. The face thread, at `frame_rate_hz` of simulation time,
 moves the skin to the latest `face/muscle_activations`, renders it posed by the neck and publishes
 `face/image` (stamped with the source frame the activations came from) and, at `mesh_rate_hz`, the
-skin as a TRIANGLE_LIST marker. The face solve's numba kernels release the GIL, so the two threads use two
+skin as a TRIANGLE_LIST marker. At `skeleton_rate_hz` the physics thread also publishes `/neck/markers`,
+a MarkerArray with C7..C1 and the skull posed by the joint state it has just published (same stamp,
+frame `frame_id`; the geometry is neck_controller.skeleton). The face solve's numba kernels release the GIL, so the two threads use two
 cores; when the face thread falls behind, it merges frame slots (one render, their solver iterations)
 and the physics stays in real time.
 """
@@ -21,7 +23,7 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import ColorRGBA
-from visualization_msgs.msg import Marker
+from visualization_msgs.msg import Marker, MarkerArray
 
 from face_sim.head_simulation import HeadSimulation
 from neuroface import ros_lifecycle
@@ -46,6 +48,7 @@ class Simulator(Node):
         self.declare_parameter('real_time_factor', 1.0)    # pace to the wall clock; 0 = as fast as possible
         self.declare_parameter('render_size', 256)
         self.declare_parameter('mesh_rate_hz', 2.0)        # RViz marker rate; 0 = off
+        self.declare_parameter('skeleton_rate_hz', 10.0)   # /neck/markers rate, simulation time; 0 = off
         self.declare_parameter('frame_id', 'head')
         self.declare_parameter('max_sim_time', 0.0)        # stop after this much simulation time; 0 = never
         self.frame_rate = self._positive('frame_rate_hz')
@@ -57,10 +60,15 @@ class Simulator(Node):
         if not 16 <= size <= 2048:
             raise ValueError(f'parameter render_size must be in [16, 2048], got {size}')
         self.mesh_rate = self.get_parameter('mesh_rate_hz').value
+        self.skeleton_rate = float(self.get_parameter('skeleton_rate_hz').value)
+        if not np.isfinite(self.skeleton_rate) or self.skeleton_rate < 0:
+            raise ValueError(f'parameter skeleton_rate_hz must be >= 0, got {self.skeleton_rate}')
         self.frame_id = self.get_parameter('frame_id').value
         self.max_sim_time = self.get_parameter('max_sim_time').value
 
         self.sim = HeadSimulation()
+        from neck_controller.skeleton import NeckSkeleton
+        self.skeleton = NeckSkeleton()
         from neck_controller.nodes.reflex_controller import ReflexControllerNode
         self.reflex = ReflexControllerNode(controller=self.sim.neck.reflex)  # composed: same process, same loop
         # guards the activation, the source stamp and the physics snapshot; notified every physics tick
@@ -79,6 +87,7 @@ class Simulator(Node):
         self.joint_publisher = self.create_publisher(JointState, '/neck/joint_states', 10)
         self.image_publisher = self.create_publisher(Image, 'face/image', 10)
         self.marker_publisher = self.create_publisher(Marker, 'face/mesh', 1)
+        self.skeleton_publisher = self.create_publisher(MarkerArray, '/neck/markers', 10)
         self.create_subscription(JointState, 'face/muscle_activations', self.activation_callback, 10)
 
         # The GL context belongs to the thread that creates it: the face thread builds the renderer,
@@ -144,6 +153,7 @@ class Simulator(Node):
 
     def physics_loop(self):
         start_wall = time.monotonic()
+        next_skeleton = 0.0
         while self.running and rclpy.ok():
             sim_time = self.sim.time
             if self.max_sim_time and sim_time >= self.max_sim_time:
@@ -161,6 +171,9 @@ class Simulator(Node):
             self.clock_publisher.publish(Clock(clock=stamp))
             names, position, velocity = self.sim.joint_state()
             self.joint_publisher.publish(named_vector(names, position, stamp, velocity))
+            if self.skeleton_rate > 0 and self.sim.time + 1e-9 >= next_skeleton:
+                next_skeleton = self.sim.time + 1.0 / self.skeleton_rate
+                self.skeleton_publisher.publish(self.skeleton_markers(stamp, names, position))
             with self.tick:
                 self.sim_time = self.sim.time
                 self.head_rotation = self.sim.head_rotation()
@@ -191,6 +204,26 @@ class Simulator(Node):
             if self.mesh_rate > 0 and sim_time + 1e-9 >= next_mesh:
                 next_mesh = sim_time + 1.0 / self.mesh_rate
                 self.marker_publisher.publish(self.mesh_marker(stamp, head_rotation))
+
+    def skeleton_markers(self, stamp, names, position):
+        """C7..C1 (cylinders) and the skull (an ellipsoid), one marker each (ns 'neck', id in base-up order)."""
+        array = MarkerArray()
+        for k, (shape, centre, quat, size) in enumerate(self.skeleton.shapes_in_head_frame(names, position)):
+            marker = Marker()
+            marker.header.stamp = stamp
+            marker.header.frame_id = self.frame_id
+            marker.ns, marker.id = 'neck', k
+            marker.type = Marker.SPHERE if shape.kind == 'ellipsoid' else Marker.CYLINDER
+            marker.action = Marker.ADD
+            marker.pose.position.x, marker.pose.position.y, marker.pose.position.z = centre.tolist()
+            o = marker.pose.orientation
+            o.w, o.x, o.y, o.z = quat.tolist()
+            marker.scale.x, marker.scale.y, marker.scale.z = size.tolist()
+            marker.color = (ColorRGBA(r=0.85, g=0.8, b=0.7, a=0.35) if shape.kind == 'ellipsoid'
+                            else ColorRGBA(r=0.95, g=0.93, b=0.85, a=1.0))
+            marker.text = shape.name
+            array.markers.append(marker)
+        return array
 
     def mesh_marker(self, stamp, head_rotation):
         vertices, triangles = self.sim.mesh_triangles(head_rotation)
