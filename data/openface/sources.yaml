@@ -147,3 +147,17 @@ media:
     subject: pyfeat_door_man
     content: 169 frames at 26.4 fps, 960x540; face in the first part only
     openface_modes: [static, dynamic]
+  - asset: luispedro.jpg
+    kind: still
+    files: [luispedro.jpg.static.csv, luispedro.jpg.landmarks2d.csv]
+    package: mahotas
+    version: 1.4.19
+    package_file: mahotas-1.4.19-cp311-cp311-manylinux_2_27_x86_64.manylinux_2_28_x86_64.whl (PyPI)
+    member: mahotas/demos/data/luispedro.jpg
+    sha256: 27e7af47501a4e9a06e4d8bd8b834bd773fe7b187baef2f47e120c663524bed1
+    licence: MIT (mahotas 1.4.19 metadata; Copyright Luis Pedro Coelho)
+    licence_statement: "mahotas/demos/__init__.py lists it as a demo image: 'luispedro: A colour photograph'"
+    media_note: a portrait of mahotas's author, Luis Pedro Coelho (the file is named after him)
+    subject: luis_pedro_coelho
+    content: head slightly turned, neutral, closed mouth; 300x377
+    openface_modes: [static]
