@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+from neuroface import stamps  # noqa: E402
 WIDTH, HEIGHT, FPS = 640, 480, 30.0
 
 
@@ -72,6 +73,7 @@ class Probe:
         self.sim_stamped_renders = 0  # rendered before any activation arrived: header holds sim time
         self.clock = []
         self.first_render = None
+        self.first_source_render = None   # first face/image showing a camera frame (stamped with its wall time)
         from rosgraph_msgs.msg import Clock
         self.node.create_subscription(Clock, '/clock', self._on_clock, 10)
         # raw: the probe only counts camera frames, it does not pay for deserializing 640x480 images
@@ -95,7 +97,7 @@ class Probe:
             with self.lock:
                 if self.measuring:
                     self.counts[topic] += 1
-                    stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                    stamp = stamps.to_seconds(msg.header.stamp)
                     self.stage_latencies.setdefault(topic, []).append(received - stamp)
         return callback
 
@@ -104,9 +106,11 @@ class Probe:
         with self.lock:
             if self.first_render is None:
                 self.first_render = time.monotonic()
+            if self.first_source_render is None and stamps.to_seconds(msg.header.stamp) >= 1e9:
+                self.first_source_render = time.monotonic()
             if self.measuring:
                 self.counts['face/image'] += 1
-                stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                stamp = stamps.to_seconds(msg.header.stamp)
                 if stamp < 1e9:
                     self.sim_stamped_renders += 1
                     return
@@ -116,7 +120,7 @@ class Probe:
     def _on_clock(self, msg):
         with self.lock:
             if self.measuring:
-                self.clock.append((time.monotonic(), msg.clock.sec + msg.clock.nanosec * 1e-9))
+                self.clock.append((time.monotonic(), stamps.to_seconds(msg.clock)))
 
     def spin_for(self, seconds, until=None):
         end = time.monotonic() + seconds
@@ -158,15 +162,16 @@ def run_graph(video, processes, seconds, warmup, log_path):
     command = [str(Path(sys.executable).parent / 'neuroface'), 'graph', '--source', str(video), '--loop']
     command.append('--processes' if processes else '--one-process')
     log = open(log_path, 'w')
+    started = time.monotonic()   # warm start (issue 20): the first face within 5 s of this
     graph = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     probe = Probe()
     try:
-        started = time.monotonic()
-        if not probe.spin_for(120, lambda: probe.first_render is not None or graph.poll() is not None):
-            raise RuntimeError(f'no rendered frame within 120 s; see {log_path}')
+        if not probe.spin_for(120, lambda: probe.first_source_render is not None or graph.poll() is not None):
+            raise RuntimeError(f'no face rendered from a camera frame within 120 s; see {log_path}')
         if graph.poll() is not None:
             raise RuntimeError(f'neuroface graph exited {graph.returncode}; see {log_path}')
         startup_s = probe.first_render - started
+        startup_source_s = probe.first_source_render - started
         probe.spin_for(warmup)
         with probe.lock:
             probe.measuring = True
@@ -181,7 +186,8 @@ def run_graph(video, processes, seconds, warmup, log_path):
         result = {
             'mode': 'processes' if processes else 'one process',
             'command': ' '.join(['neuroface'] + command[1:]),
-            'startup_to_first_render_s': round(startup_s, 1),
+            'startup_to_first_render_s': round(startup_s, 1),                 # any face/image (neutral face)
+            'startup_to_first_source_face_s': round(startup_source_s, 1),     # the first showing a camera frame
             'window_s': round(window, 1),
             'frames_per_s': round(probe.counts['face/image'] / window, 2),
             'latency_ms_median': round(float(np.median(latencies_ms)), 1) if len(latencies_ms) else None,

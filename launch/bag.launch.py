@@ -11,9 +11,14 @@ from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 
+from neuroface import node_registry
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CONFIG_DIR = os.path.normpath(os.path.join(HERE, '..', 'config', 'ros'))
-GRAPH_NODES = 'au_extractor expression_controller voluntary_controller simulator'
+# source and graph nodes from config/node_graph.yaml, which `neuroface graph` reads too
+REGISTRY = node_registry.load(os.path.join(os.path.dirname(CONFIG_DIR), node_registry.REGISTRY_FILE))
+SOURCE = REGISTRY.sources['bag']
+GRAPH_NODES = ' '.join(n.executable for n in REGISTRY.graph_for(SOURCE))
 
 
 def generate_launch_description():
@@ -34,8 +39,8 @@ def generate_launch_description():
                               description='graph nodes to start besides the source (space-separated)'),
         DeclareLaunchArgument('config_dir', default_value=CONFIG_DIR,
                               description='folder of the <node>.yaml parameter files'),
-        Node(package='face_perception', executable='bag_replay', name='bag_replay', output='screen',
-             parameters=[PathJoinSubstitution([config_dir, 'bag_replay.yaml']),
+        Node(package=SOURCE.package, executable=SOURCE.executable, name=SOURCE.name, output='screen',
+             parameters=[PathJoinSubstitution([config_dir, SOURCE.parameters]),
                          {'bag': LaunchConfiguration('bag'),
                           'rate': ParameterValue(LaunchConfiguration('rate'), value_type=float),
                           'loop': ParameterValue(LaunchConfiguration('loop'), value_type=bool),

@@ -13,35 +13,30 @@ from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 
+from neuroface import node_registry
+
 CONFIG_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'config', 'ros')
-
-# (package, executable = node name)
-GRAPH_NODES = [
-    ('face_perception', 'au_extractor'),
-    ('face_controller', 'expression_controller'),
-    ('neck_controller', 'voluntary_controller'),
-    ('face_sim', 'simulator'),
-]
+# the node list of config/node_graph.yaml, which `neuroface graph` reads too
+REGISTRY = node_registry.load(os.path.join(os.path.dirname(CONFIG_DIR), node_registry.REGISTRY_FILE))
 
 
-def graph_node(package, executable):
+def graph_node(entry):
     # No `name=`: launch_ros turns it into `-r __node:=<name>`, which renames every node in the process.
     # The simulator composes reflex_controller into its own process, so a name would make the reflex
     # controller a second /simulator that reads none of its own parameters. Each executable names its
     # node(s) itself (node name = executable name).
     return Node(
-        package=package, executable=executable, output='screen',
-        parameters=[PathJoinSubstitution([LaunchConfiguration('config_dir'), f'{executable}.yaml']),
+        package=entry.package, executable=entry.executable, output='screen',
+        parameters=[PathJoinSubstitution([LaunchConfiguration('config_dir'), entry.parameters]),
                     {'use_sim_time': ParameterValue(LaunchConfiguration('use_sim_time'), value_type=bool)}])
 
 
 def start_nodes(context):
     wanted = context.launch_configurations['nodes'].split()
-    unknown = sorted(set(wanted) - {executable for _, executable in GRAPH_NODES})
+    unknown = sorted(set(wanted) - set(REGISTRY.names()))
     if unknown:
-        raise ValueError(f"nodes:= names unknown node(s) {', '.join(unknown)}; "
-                         f"known: {' '.join(e for _, e in GRAPH_NODES)}")
-    return [graph_node(package, executable) for package, executable in GRAPH_NODES if executable in wanted]
+        raise ValueError(f"nodes:= names unknown node(s) {', '.join(unknown)}; known: {' '.join(REGISTRY.names())}")
+    return [graph_node(entry) for entry in REGISTRY.nodes if entry.executable in wanted]
 
 
 def generate_launch_description():
@@ -50,7 +45,7 @@ def generate_launch_description():
                               description='run every node on the /clock the simulator publishes'),
         DeclareLaunchArgument('config_dir', default_value=os.path.normpath(CONFIG_DIR),
                               description='folder of the <node>.yaml parameter files'),
-        DeclareLaunchArgument('nodes', default_value=' '.join(e for _, e in GRAPH_NODES),
+        DeclareLaunchArgument('nodes', default_value=' '.join(REGISTRY.names()),
                               description='which graph nodes to start (space-separated executable names)'),
         OpaqueFunction(function=start_nodes),
     ])

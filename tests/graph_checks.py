@@ -36,7 +36,8 @@ def build_input_video(path, face_video, no_face_image, step=3):
 
 
 def stamp_key(stamp):
-    return stamp.sec * 1000000000 + stamp.nanosec
+    from neuroface.stamps import to_nanoseconds
+    return to_nanoseconds(stamp)
 
 
 class GraphRecorder:

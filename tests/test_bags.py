@@ -103,7 +103,8 @@ def test_missing_or_bad_bag_is_a_clear_error(tmp_path):
 
 
 def _stamp_ns(msg):
-    return msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
+    from neuroface.stamps import to_nanoseconds
+    return to_nanoseconds(msg.header.stamp)
 
 
 @pytest.mark.ros

@@ -10,8 +10,7 @@ from sensor_msgs.msg import Image, JointState
 pytestmark = [pytest.mark.ros]
 
 
-def stamp_seconds(stamp):
-    return stamp.sec + stamp.nanosec * 1e-9
+from neuroface.stamps import to_seconds as stamp_seconds  # noqa: E402
 
 
 @pytest.mark.parametrize('real_time_factor', [0.0, 1.0])

@@ -6,7 +6,6 @@ reflex:                        # stepped by the physics loop at every step (4 kH
   # between voluntary commands the strain set-point moves on along its commanded rate
   # (e_set + edot_set (t - t_cmd), for at most one voluntary period) instead of holding a staircase
   extrapolate_setpoint: true
-  diagnostics_rate_hz: 1.0
 
 voluntary:                     # stepped at 25 Hz of simulation time
   rate_hz: 25.0

@@ -13,6 +13,6 @@ simulator:
     max_sim_time: 0.0        # stop after this much simulation time (s); 0 = never
 reflex_controller:
   ros__parameters:
-    kp: 60.0                 # strain-error gain (see config/neck/controller.yaml)
-    kd: 2.5                  # strain-rate-error gain
-    diagnostics_rate_hz: 1.0
+    # kp, kd: the reflex gains default to config/neck/controller.yaml's (reflex: kp, kd), which the offline
+    # simulation reads too; set them here to override them for the node
+    diagnostics_rate_hz: 1.0 # /neck/reflex/diagnostics rate (simulation time)

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from neuroface import stamps
+
 STORAGES = ('mcap', 'sqlite3')
 DEFAULT_TOPIC = '/camera/image_raw'
 IMAGE_TYPE = 'sensor_msgs/msg/Image'
@@ -98,8 +100,7 @@ def image_message(store, rgb, stamp_ns, frame_id='camera'):
     types = store.types
     rgb = np.ascontiguousarray(rgb, dtype=np.uint8)
     height, width = rgb.shape[:2]
-    stamp = types['builtin_interfaces/msg/Time'](sec=int(stamp_ns // 1_000_000_000),
-                                                 nanosec=int(stamp_ns % 1_000_000_000))
+    stamp = stamps.from_nanoseconds(stamp_ns, types['builtin_interfaces/msg/Time'])
     header = types['std_msgs/msg/Header'](stamp=stamp, frame_id=frame_id)
     return types[IMAGE_TYPE](header=header, height=height, width=width, encoding='rgb8', is_bigendian=0,
                              step=width * 3, data=rgb.reshape(-1))
@@ -245,6 +246,5 @@ def read_frames(path, topic=None):
     store = typestore()
     for index, (_, msgtype, timestamp, raw) in enumerate(raw_messages(path, [topic])):
         message = store.deserialize_cdr(raw, msgtype)
-        stamp = message.header.stamp
-        yield BagFrame(index, timestamp, stamp.sec * 1_000_000_000 + stamp.nanosec, message.header.frame_id,
+        yield BagFrame(index, timestamp, stamps.to_nanoseconds(message.header.stamp), message.header.frame_id,
                        image_to_rgb(message))

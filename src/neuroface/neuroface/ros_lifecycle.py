@@ -1,6 +1,7 @@
 """Start and stop of every node executable: rclpy without its own signal handlers, so Ctrl-C or
 SIGTERM only ask the spin loop to end and the node winds down in order. (rclpy's handler shuts
 the context down at once, under a node still being built or a publish in flight.)"""
+import functools
 import signal
 import threading
 
@@ -8,23 +9,69 @@ import rclpy
 from rclpy.signals import SignalHandlerOptions
 
 
+class StartUpInterrupted(BaseException):
+    """Raised in the main thread by SIGINT/SIGTERM while `build` constructs the node (a BaseException, so
+    that a constructor's `except Exception` does not swallow it)."""
+
+
+_building = threading.Event()
+
+
 def init(args=None):
     """rclpy.init; returns the event that SIGINT/SIGTERM set."""
     stop = threading.Event()
+
+    def on_signal(signum, frame):
+        stop.set()
+        if _building.is_set():      # the constructor (MediaPipe, the face model, a GL context) can take
+            _building.clear()       # seconds on a loaded machine: abandon it rather than finish it
+            raise StartUpInterrupted()
     for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: stop.set())
+        signal.signal(signum, on_signal)
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     return stop
 
 
 def build(name, node_class, errors=(ValueError,)):
-    """The node, or exit 2 with the constructor's message (a bad parameter, a missing file)."""
+    """The node, or exit 2 with the constructor's message (a bad parameter, a missing file); a signal
+    during construction ends the process with status 0."""
+    _building.set()
     try:
         return node_class()
+    except StartUpInterrupted:
+        print(f'{name}: stopped while starting', flush=True)
+        rclpy.try_shutdown()
+        raise SystemExit(0)
     except errors as error:
         print(f'{name}: {error}', flush=True)
         rclpy.try_shutdown()
         raise SystemExit(2)
+    finally:
+        _building.clear()
+
+
+@functools.lru_cache(maxsize=None)
+def parameter_defaults(node_name):
+    """(config/ros file, {parameter: default}) of a node: its section of the file that node_graph.yaml names for
+    it (a composed node's section is in its host's file)."""
+    from neuroface import node_registry
+    from neuroface.paths import config_dir, load_config
+    registry = node_registry.load()
+    hosts = [n for n in registry.nodes if node_name in n.composes]
+    file_name = hosts[0].parameters if hosts else registry.node(node_name).parameters
+    section = (load_config(f'ros/{file_name}') or {}).get(node_name) or {}
+    return config_dir() / 'ros' / file_name, dict(section.get('ros__parameters') or {})
+
+
+def declare_defaults(node, *names):
+    """Declare the parameters `names` of `node` with their defaults from config/ros, the one place they are
+    written (the node's __init__ still names every parameter it takes)."""
+    path, defaults = parameter_defaults(node.get_name())
+    missing = [name for name in names if name not in defaults]
+    if missing:
+        raise KeyError(f'{node.get_name()}: no default for {", ".join(missing)} in {path}')
+    for name in names:
+        node.declare_parameter(name, defaults[name])
 
 
 def spin(node_or_executor, stop, finished=lambda: False, timeout_sec=0.1):

@@ -4,7 +4,7 @@ from sensor_msgs.msg import JointState
 
 from face_controller.controller import ExpressionController
 from face_controller.network import ExpressionNetwork, default_weights_path
-from neuroface import ros_lifecycle
+from neuroface import ros_lifecycle, stamps
 from neuroface.ros_messages import named_vector, vector_values
 
 
@@ -26,7 +26,7 @@ class ExpressionControllerNode(Node):
         self.subscription = self.create_subscription(JointState, 'face/action_units', self.aus_callback, 10)
 
     def aus_callback(self, msg):
-        time_s = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        time_s = stamps.to_seconds(msg.header.stamp)
         try:
             success = vector_values(msg, ['success'])[0] > 0.5
             aus = vector_values(msg, self.au_names) if success else None

@@ -21,7 +21,7 @@ from face_perception.expressions import ExpressionReader
 from face_perception.extractor import FACE_SELECTIONS, AUExtractor, FaceResult, neutral_from_image
 from face_perception.face_tracker import FaceTracker
 from face_perception.normalization import OnlineAUNormalizer
-from neuroface import ros_lifecycle
+from neuroface import ros_lifecycle, stamps
 from neuroface.ros_messages import BadImage, image_to_rgb, named_vector
 
 VECTOR_NAMES = list(AU_NAMES) + ['success', 'confidence']
@@ -77,7 +77,7 @@ class AUExtractorNode(Node):
 
     def image_callback(self, msg):
         self.frames += 1
-        stamp_ms = msg.header.stamp.sec * 1000.0 + msg.header.stamp.nanosec / 1e6
+        stamp_ms = stamps.to_milliseconds(msg.header.stamp)
         faces = None
         try:
             rgb = image_to_rgb(msg)

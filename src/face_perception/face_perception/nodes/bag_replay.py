@@ -5,7 +5,6 @@ Optionally publishes /clock (rosgraph_msgs/Clock) from the bag's timestamps for 
 import importlib
 import time
 
-from builtin_interfaces.msg import Time
 from rclpy.clock import Clock as RosClock, ClockType
 from rclpy.exceptions import ParameterUninitializedException
 from rclpy.node import Node
@@ -15,7 +14,7 @@ from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
 from face_perception.bags import BagError, bag_info, raw_messages
-from neuroface import ros_lifecycle
+from neuroface import ros_lifecycle, stamps
 
 RELIABILITY = {'reliable': ReliabilityPolicy.RELIABLE, 'best_effort': ReliabilityPolicy.BEST_EFFORT}
 
@@ -27,10 +26,6 @@ def message_class(msgtype):
         return getattr(importlib.import_module(f'{package}.{kind}'), name)
     except (ValueError, ImportError, AttributeError) as error:
         raise BagError(f'message type {msgtype} is not installed ({error})') from error
-
-
-def to_time(nanoseconds):
-    return Time(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
 
 
 LINGER_S = 0.2
@@ -169,7 +164,7 @@ class BagReplay(Node):
     def publish_message(self, topic, msgtype, timestamp_ns, raw):
         bag_time_ns = self._bag_time_ns(timestamp_ns)
         if self.clock_publisher:
-            self.clock_publisher.publish(Clock(clock=to_time(bag_time_ns)))
+            self.clock_publisher.publish(Clock(clock=stamps.from_nanoseconds(bag_time_ns)))
             self.next_clock_ns = bag_time_ns + self.clock_period_ns
         publisher = self.publishers_by_topic[topic]
         if self.publish_raw:
@@ -186,7 +181,7 @@ class BagReplay(Node):
         if self.next_clock_ns is None:
             self.next_clock_ns = self._bag_time_ns(self.info.start_ns)
         while self._due(self.next_clock_ns) <= now and self.next_clock_ns < self._bag_time_ns(self.pending[2]):
-            self.clock_publisher.publish(Clock(clock=to_time(self.next_clock_ns)))
+            self.clock_publisher.publish(Clock(clock=stamps.from_nanoseconds(self.next_clock_ns)))
             self.next_clock_ns += self.clock_period_ns
 
     def end_of_pass(self):

@@ -16,7 +16,6 @@ import time
 
 import numpy as np
 import rclpy
-from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -26,31 +25,21 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from face_sim.head_simulation import HeadSimulation
-from neuroface import ros_lifecycle
+from neuroface import ros_lifecycle, stamps
 from neuroface.ros_messages import named_vector, rgb_to_image, vector_values
 
 
 MAX_MERGED_SLOTS = 3  # a late face frame catches up the solver iterations of at most this many slots
 
 
-def to_time_msg(seconds):
-    # whole nanoseconds first: rounding the fraction alone turns 2.9999999999 s into 2.0 s
-    nanoseconds = int(round(seconds * 1e9))
-    return Time(sec=nanoseconds // 1000000000, nanosec=nanoseconds % 1000000000)
-
-
 class Simulator(Node):
 
     def __init__(self):
         super().__init__('simulator')
-        self.declare_parameter('frame_rate_hz', 25.0)      # face solve + render rate, simulation time
-        self.declare_parameter('chunk_s', 0.01)            # physics per loop tick (joint-state period)
-        self.declare_parameter('real_time_factor', 1.0)    # pace to the wall clock; 0 = as fast as possible
-        self.declare_parameter('render_size', 256)
-        self.declare_parameter('mesh_rate_hz', 2.0)        # RViz marker rate; 0 = off
-        self.declare_parameter('skeleton_rate_hz', 10.0)   # /neck/markers rate, simulation time; 0 = off
-        self.declare_parameter('frame_id', 'head')
-        self.declare_parameter('max_sim_time', 0.0)        # stop after this much simulation time; 0 = never
+        # defaults: config/ros/simulator.yaml (face solve + render rate and physics chunk in simulation time,
+        # wall-clock pacing, render size, RViz marker rates, marker frame, stop time)
+        ros_lifecycle.declare_defaults(self, 'frame_rate_hz', 'chunk_s', 'real_time_factor', 'render_size',
+                                       'mesh_rate_hz', 'skeleton_rate_hz', 'frame_id', 'max_sim_time')
         self.frame_rate = self._positive('frame_rate_hz')
         self.chunk = self._positive('chunk_s')
         self.real_time_factor = self.get_parameter('real_time_factor').value
@@ -167,7 +156,7 @@ class Simulator(Node):
                 with self.tick:
                     self.tick.wait_for(lambda: sim_time < self.next_frame + 1e-9 or not self.running)
             self.sim.advance(self.chunk, self.reflex.update)
-            stamp = to_time_msg(self.sim.time)
+            stamp = stamps.from_seconds(self.sim.time)
             self.clock_publisher.publish(Clock(clock=stamp))
             names, position, velocity = self.sim.joint_state()
             self.joint_publisher.publish(named_vector(names, position, stamp, velocity))
@@ -196,7 +185,7 @@ class Simulator(Node):
                 source_stamp = self.source_stamp
                 head_rotation = self.head_rotation
                 self.tick.notify_all()
-            stamp = to_time_msg(sim_time)
+            stamp = stamps.from_seconds(sim_time)
             self.sim.face_step(activation, frames=min(1 + behind, MAX_MERGED_SLOTS))
             image = self.sim.render(head_rotation)
             self.image_publisher.publish(rgb_to_image(image, source_stamp or stamp, self.frame_id))

@@ -7,7 +7,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from neck_controller.reflex import ReflexController
-from neuroface import ros_lifecycle
+from neuroface import ros_lifecycle, stamps
 
 
 class ReflexControllerNode(Node):
@@ -24,9 +24,11 @@ class ReflexControllerNode(Node):
             controller.activate()
         self.controller = controller
         self.muscle_names = list(muscle_names or controller.muscle_names)
+        # the gains' defaults are the model's own (config/neck/controller.yaml, which the offline simulation
+        # reads too); config/ros/simulator.yaml may override them
         self.declare_parameter('kp', float(cfg['kp']))
         self.declare_parameter('kd', float(cfg['kd']))
-        self.declare_parameter('diagnostics_rate_hz', float(cfg['diagnostics_rate_hz']))
+        ros_lifecycle.declare_defaults(self, 'diagnostics_rate_hz')   # config/ros/simulator.yaml
         self.controller.set_gains(kp=self.get_parameter('kp').value, kd=self.get_parameter('kd').value)
         self.diagnostics_period = 1.0 / float(self.get_parameter('diagnostics_rate_hz').value)
         self.add_on_set_parameters_callback(self.parameters_callback)
@@ -54,7 +56,7 @@ class ReflexControllerNode(Node):
         except KeyError as missing:
             self.get_logger().warn(f'muscle command lacks {missing}', throttle_duration_sec=5.0)
             return
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        stamp = stamps.to_seconds(msg.header.stamp)
         self.controller.set_command(stamp, np.asarray(msg.position)[order], np.asarray(msg.velocity)[order],
                                     np.asarray(msg.effort)[order])
         self.commands += 1

@@ -8,10 +8,7 @@ from sensor_msgs.msg import JointState
 from neck_controller.head_target import neck_target_from_camera_quaternion
 from neck_controller.voluntary import build_voluntary_controller
 from neuroface import ros_lifecycle
-
-
-def stamp_seconds(stamp):
-    return stamp.sec + stamp.nanosec * 1e-9
+from neuroface.stamps import to_seconds as stamp_seconds
 
 
 class VoluntaryControllerNode(Node):

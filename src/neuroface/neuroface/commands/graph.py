@@ -5,6 +5,7 @@ and face/head_pose in place of the source and au_extractor. Each node runs as it
 default, and the one that keeps real time on two cores), or with --one-process all are composed in
 one process under a multi-threaded executor (one GIL: the physics keeps real time, the face renders
 about half its frames); same topics as the launch files."""
+import functools
 import os
 import signal
 import subprocess
@@ -14,12 +15,23 @@ import threading
 import time
 from pathlib import Path
 
-NODES = [  # (package, executable, node name, params file in config/ros)
-    ('face_perception', 'au_extractor', 'au_extractor', 'au_extractor.yaml'),
-    ('face_controller', 'expression_controller', 'expression_controller', 'expression_controller.yaml'),
-    ('neck_controller', 'voluntary_controller', 'voluntary_controller', 'voluntary_controller.yaml'),
-    ('face_sim', 'simulator', 'simulator', 'simulator.yaml'),
-]
+from neuroface import node_registry
+
+
+@functools.lru_cache(maxsize=None)
+def registry():
+    """config/node_graph.yaml, which the launch files read too (read on first use: --help needs no config)."""
+    return node_registry.load()
+
+
+def _row(entry):
+    return (entry.package, entry.executable, entry.name, entry.parameters)
+
+
+def __getattr__(name):
+    if name == 'NODES':   # (package, executable, node name, params file in config/ros) of the processing graph
+        return [_row(n) for n in registry().nodes]
+    raise AttributeError(name)
 
 
 def add_arguments(parser):
@@ -41,13 +53,12 @@ def source_node(spec, loop):
         from face_perception.openface_csv import read_openface_track
         path = Path(spec[len('openface:'):])
         read_openface_track(path, increasing_timestamps=True)  # the node's own check, before anything starts
-        return ('face_perception', 'openface_replay', 'openface_replay', 'openface_replay.yaml',
-                {'csv': str(path), 'loop': loop})
+        return _row(registry().sources['openface']) + ({'csv': str(path), 'loop': loop},)
     if spec.startswith('bag:'):
         path = Path(spec[4:])
         if not path.exists():
             raise FileNotFoundError(f'--source {spec}: no bag at {path}')
-        return ('face_perception', 'bag_replay', 'bag_replay', 'bag_replay.yaml', {'bag': str(path), 'loop': loop})
+        return _row(registry().sources['bag']) + ({'bag': str(path), 'loop': loop},)
     camera = spec.startswith('camera:') or spec.isdigit()
     if not camera:  # what video_source would open: a video, an image folder or one image
         from face_perception.frame_sources import FrameSourceError, open_source
@@ -56,13 +67,12 @@ def source_node(spec, loop):
         except FrameSourceError as error:
             raise FileNotFoundError(f'--source {spec}: {error} (expected a video file, image folder, image, '
                                     'camera:N or bag:DIR)') from error
-    return ('face_perception', 'video_source', 'video_source', 'camera.yaml' if camera else 'video_source.yaml',
-            {'source': spec, 'loop': loop})
+    return _row(registry().sources['camera' if camera else 'video']) + ({'source': spec, 'loop': loop},)
 
 
 def graph_nodes(source):
-    """NODES for this source: an OpenFace replay publishes the AUs itself, so au_extractor is left out."""
-    return [n for n in NODES if not (source[1] == 'openface_replay' and n[1] == 'au_extractor')]
+    """NODES for this source (an OpenFace replay publishes the AUs itself: au_extractor is left out)."""
+    return [_row(n) for n in registry().graph_for(registry().node(source[1]))]
 
 
 def parameters_file(source, use_sim_time):
@@ -86,7 +96,6 @@ def parameters_file(source, use_sim_time):
 
 
 def run_composed(source, params_file, duration):
-    import importlib
     from rclpy.executors import MultiThreadedExecutor
     from neuroface import ros_lifecycle
     # Every node shares one GIL here, and the simulator's 4 kHz physics loop waits for it behind the
@@ -94,23 +103,13 @@ def run_composed(source, params_file, duration):
     # 0.16 (0.8 frames/s); at 0.2 ms it keeps real time (6.9 frames/s; benchmarks/graph.py --mode one-process).
     sys.setswitchinterval(0.0002)
     stop = ros_lifecycle.init(['--ros-args', '--params-file', params_file])
-    classes = {
-        'video_source': ('face_perception.nodes.video_source', 'VideoSource'),
-        'bag_replay': ('face_perception.nodes.bag_replay', 'BagReplay'),
-        'openface_replay': ('face_perception.nodes.openface_replay', 'OpenFaceReplayNode'),
-        'au_extractor': ('face_perception.nodes.au_extractor', 'AUExtractorNode'),
-        'expression_controller': ('face_controller.nodes.expression_controller', 'ExpressionControllerNode'),
-        'voluntary_controller': ('neck_controller.nodes.voluntary_controller', 'VoluntaryControllerNode'),
-        'simulator': ('face_sim.nodes.simulator', 'Simulator'),
-    }
     nodes = []
     executor = None
     try:
         for name in [n[2] for n in graph_nodes(source)] + [source[2]]:  # the source last: everything listens when frames flow
             if stop.is_set():
                 return 0
-            module, cls = classes[name]
-            nodes.append(getattr(importlib.import_module(module), cls)())
+            nodes.append(registry().node(name).load_class()())
         simulator = next(n for n in nodes if n.get_name() == 'simulator')
         executor = MultiThreadedExecutor(num_threads=4)
         for node in nodes + [simulator.reflex]:
@@ -172,6 +171,8 @@ def stop_processes(processes, timeout):
         try:
             p.wait(max(0.0, deadline - time.monotonic()))
         except subprocess.TimeoutExpired:
+            print(f'graph: {Path(p.args[0]).name} did not exit within {timeout:g} s of SIGINT: SIGKILL',
+                  file=sys.stderr, flush=True)
             try:
                 os.killpg(p.pid, signal.SIGKILL)
             except ProcessLookupError:      # it exited just now
