@@ -1,5 +1,5 @@
 """activation vector -> simulated face -> rendered image -> AUs read back by our own extractor."""
-from face_perception.action_units import AU_NAMES
+from face_perception.action_units import AU_NAMES, AUMapping
 from face_perception.extractor import AUExtractor, neutral_features
 
 
@@ -21,7 +21,7 @@ def rendered_neutral_features(model, renderer):
 
 class FacePipeline:
     """One face model, one renderer (one GL context) and one IMAGE-mode extractor that reads the renders
-    against the face's own neutral render."""
+    against the face's own neutral render, with the mapping fitted to OpenFace on our renders."""
 
     def __init__(self, width=256, height=256):
         from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
@@ -30,7 +30,7 @@ class FacePipeline:
         self.actuator_names, self.muscle_names = list(ACTUATOR_NAMES), list(MUSCLE_NAMES)
         self.model = FaceModel()
         self.renderer = FaceRenderer(width, height, model=self.model)
-        self.extractor = AUExtractor(running_mode='image',
+        self.extractor = AUExtractor(running_mode='image', mapping=AUMapping.for_domain('renders'),
                                      neutral=rendered_neutral_features(self.model, self.renderer))
 
     @staticmethod

@@ -79,11 +79,23 @@ def au_features(observation, head_rotation):
     return features
 
 
+# Which mapping reads which faces: both are fitted to OpenFace 2.x (face_perception.calibrate), one on
+# photos and videos of people, one on renders of our own face (MediaPipe reads a rendered face unlike a
+# photographed one, so one set of weights cannot read both the way OpenFace does).
+MAPPING_FILES = {'people': 'perception/au_mapping.yaml', 'renders': 'perception/au_mapping_renders.yaml'}
+
+
 class AUMapping:
-    """Feature dict -> 17 AU intensities on 0-5, from the weights in config."""
+    """Feature dict -> 17 AU intensities on 0-5, from the weights in config (default: the people mapping)."""
+
+    @classmethod
+    def for_domain(cls, domain):
+        if domain not in MAPPING_FILES:
+            raise ValueError(f'AU mapping domain must be one of {sorted(MAPPING_FILES)}, got {domain!r}')
+        return cls(load_config(MAPPING_FILES[domain]))
 
     def __init__(self, config=None):
-        config = config if config is not None else load_config('perception/au_mapping.yaml')
+        config = config if config is not None else load_config(MAPPING_FILES['people'])
         self.terms = {}
         for au in AU_NAMES:
             if au not in config['aus']:

@@ -22,6 +22,7 @@ REFERENCE_DIR = Path(os.environ.get('NEUROFACE_OPENFACE_REFERENCE', Path(__file_
 STILLS = {'surprise.jpg': '0-f1-su-ph.jpg', 'happy.jpg': '0-f15-hao-ph.jpg', 'anger.jpg': '15-f13-anc-ph.jpg',
           'disgust.jpg': '45-m7-di-ph.jpg', 'single_face.jpg': 'single_face.jpg', 'multi_face.jpg': 'multi_face.jpg',
           'Image_with_alpha.png': 'Image_with_alpha.png', 'astronaut.png': 'astronaut.png'}
+RENDER_READINGS_DIR = Path(__file__).resolve().parents[3] / 'data' / 'openface' / 'renders'
 VIDEOS = {'WolfgangLanger_Pexels.mp4': 'WolfgangLanger_Pexels.mp4', 'single_face.mp4': 'single_face.mp4'}
 # Who each reference input shows (decided by looking at the media), so that cross-validation can hold
 # out a person: a subject string in data/openface/sources.yaml equal to one here is the same person.
@@ -92,7 +93,7 @@ def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
     weight = np.array([1.0 / counts[s['input']] for s in samples])
     weight = np.sqrt(weight / weight.mean())
     mapping = {}
-    for au in AU_NAMES:
+    for au in (au for au in AU_NAMES if au in candidates):
         names = list(candidates[au])
         x = np.array([[s['features'][n] for n in names] for s in samples])
         y = np.array([s['openface'][f'{au}_r'] for s in samples])
@@ -144,23 +145,80 @@ def agreement_of(ours, samples):
     return table
 
 
+def collect_renders(folder=RENDER_READINGS_DIR):
+    """Samples of our own rendered face read by both readers (written by
+    `python -m face_controller.render_readings`): our features against the rendered neutral, and
+    OpenFace's static-model row, where both found the face. Subject 'our face', input 'renders'."""
+    import csv
+    folder = Path(folder)
+    paths = [folder / 'features.csv', folder / 'openface.csv']
+    for path in paths:
+        if not path.is_file():
+            raise FileNotFoundError(f'{path}: no render readings (python -m face_controller.render_readings)')
+    ours, theirs = ([row for row in csv.DictReader(open(path))] for path in paths)
+    if len(ours) != len(theirs):
+        raise ValueError(f'{folder}: features.csv has {len(ours)} rows, openface.csv {len(theirs)}')
+    from face_perception.action_units import AU_NAMES
+    feature_names = [c for c in list(ours[0])[3:] if not c.startswith('a:')] if ours else []
+    return [{'input': 'renders', 'subject': 'our face', 'frame': int(a['sample']), 'label': a['label'],
+             'features': {n: float(a[n]) for n in feature_names},
+             'openface': {f'{au}_r': float(b[f'{au}_r']) for au in AU_NAMES}}
+            for a, b in zip(ours, theirs) if a['success'] == '1' and b['success'] == '1']
+
+
+def calibrate(people, renders, candidates, domains=('people', 'renders')):
+    """{domain: (mapping, report)} for `domains`: each AU's form chosen by held-out r, leaving one subject
+    out for people and one fold of samples out for our renders (face_perception.au_fitting)."""
+    from face_perception import au_fitting
+
+    def fit_candidates(train, au):
+        return fit(train, {au: candidates[au]})[au]
+
+    fitted = {}
+    if 'people' in domains:
+        fitted['people'] = au_fitting.choose_mapping(people, au_fitting.folds_by_subject(people), fit_candidates)
+    if 'renders' in domains:
+        fitted['renders'] = au_fitting.choose_mapping(renders, au_fitting.folds_by_sample(renders), fit_candidates)
+    return fitted
+
+
+def _mapping_text(mapping, report, fitted_on, held_out):
+    return yaml.safe_dump({'fitted_on': fitted_on, 'held_out': held_out,
+                           'cross_validation': report, 'aus': mapping['aus']}, sort_keys=False)
+
+
 def main():
+    from face_perception.action_units import MAPPING_FILES
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--reference', type=Path, default=REFERENCE_DIR, help='folder of OpenFace CSVs')
-    parser.add_argument('--write', action='store_true', help='write config/perception/au_mapping.yaml')
+    parser.add_argument('--renders', type=Path, default=RENDER_READINGS_DIR,
+                        help='folder of render readings (features.csv, openface.csv)')
+    parser.add_argument('--write', action='store_true',
+                        help='write config/perception/au_mapping.yaml and au_mapping_renders.yaml')
     args = parser.parse_args()
     if not args.reference.is_dir():
         raise SystemExit(f'calibrate: reference folder {args.reference} not found (--reference)')
     candidates = yaml.safe_load((config_dir() / 'perception' / 'au_candidates.yaml').read_text())
-    samples = collect(args.reference)
-    mapping = fit(samples, candidates)
-    text = yaml.safe_dump({'fitted_on': f'{len(samples)} frames of {len(STILLS)} stills and {len(VIDEOS)} videos '
-                                        '(OpenFace 2.0.6 static AU models)', 'aus': mapping}, sort_keys=False)
-    if args.write:
-        header = '# Generated by `python -m face_perception.calibrate --write`; do not edit by hand.\n'
-        (config_dir() / 'perception' / 'au_mapping.yaml').write_text(header + text)
-    print(text)
-    print(json.dumps({'frames': len(samples), 'agreement': agreement(samples, {'aus': mapping})}, indent=1))
+    people = collect(args.reference)
+    try:
+        renders = collect_renders(args.renders)
+    except (FileNotFoundError, ValueError) as error:
+        raise SystemExit(f'calibrate: {error}') from None
+    fitted = calibrate(people, renders, candidates)
+    subjects = len({s['subject'] for s in people})
+    texts = {
+        'people': _mapping_text(*fitted['people'], f'{len(people)} frames of {subjects} subjects '
+                                '(OpenFace 2.0.6 static AU models)', 'one subject at a time'),
+        'renders': _mapping_text(*fitted['renders'], f'{len(renders)} renders of our face over the training '
+                                 'sampler (OpenFace 2.0.6 static AU models)', 'one of 5 folds of renders at a time')}
+    header = '# Generated by `python -m face_perception.calibrate --write`; do not edit by hand.\n'
+    for domain, text in texts.items():
+        if args.write:
+            (config_dir() / MAPPING_FILES[domain]).write_text(header + text)
+        report = fitted[domain][1]
+        rs = [v['r'] for v in report.values()]
+        print(f"{domain}: held-out r mean {np.nanmean(rs):.3f}, median {np.nanmedian(rs):.3f}, min {np.nanmin(rs):.3f}")
+        print(json.dumps({au: [v['form'], v['strength'], v['r'], v['mae']] for au, v in report.items()}))
 
 
 if __name__ == '__main__':
