@@ -1,0 +1,33 @@
+"""The first moments of a node executable, before rclpy is up: a Ctrl-C (SIGINT) or SIGTERM that arrives
+while the node module is still importing rclpy, MediaPipe, numba ... ends the process at once with status
+0, quietly (nothing has started that needs winding down). Without it Python's default handler raised
+KeyboardInterrupt in the middle of an import: a traceback in the launch log and exit status -2.
+
+Called from each package's nodes/__init__.py, which a console script imports before the node module's
+own imports; it acts only when the main program is a console script of that package's nodes, never in a
+test or in `neuroface graph --one-process` importing the same modules. No imports beyond the standard library."""
+import os
+import signal
+import sys
+import threading
+
+
+def _exit_now(signum, frame):
+    os._exit(0)
+
+
+def exit_quietly_until_started(package):
+    main = sys.modules.get('__main__')
+    script = getattr(main, '__file__', None)
+    if not script or threading.current_thread() is not threading.main_thread():
+        return
+    try:
+        with open(script, 'rb') as handle:
+            head = handle.read(4096)
+    except OSError:
+        return
+    # a console script written by pip / setuptools: `from <package>.nodes.<node> import main`
+    if f'from {package}.nodes.'.encode() not in head:
+        return
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, _exit_now)
