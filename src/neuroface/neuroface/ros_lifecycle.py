@@ -87,3 +87,15 @@ def close(*nodes):
     for node in nodes:
         node.destroy_node()
     rclpy.try_shutdown()
+
+
+def exit_now(status=0):
+    """End a node process whose nodes are closed without the interpreter's teardown: the face model, MuJoCo,
+    numba/LLVM and the EGL context took 1.4-2 s to tear down after the simulator had stopped (measured:
+    SIGINT -> exit 1.6-2.3 s, of which 0.14 s the node's own stop), which on a loaded machine pushed it past
+    launch's 5 s before SIGTERM. Only after a normal end: an exception still unwinds and is printed."""
+    import os
+    import sys
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)

@@ -248,6 +248,7 @@ def main(args=None):
                                f'(face thread behind); simulated {node.sim.time:.2f} s')
         executor.shutdown()
         ros_lifecycle.close(node.reflex, node)
+    ros_lifecycle.exit_now(0)   # skip the 1.4-2 s interpreter teardown (see ros_lifecycle.exit_now)
 
 
 if __name__ == '__main__':
