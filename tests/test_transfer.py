@@ -1,4 +1,5 @@
 """The main job end to end: `neuroface transfer` on a real video and on stills, and `neuroface render`."""
+import csv
 import json
 import subprocess
 import sys
@@ -34,6 +35,21 @@ def test_transfer_video_writes_every_output(tmp_path, asset):
     header = (out / 'activations.csv').read_text().splitlines()[0].split(',')
     assert 'zygomaticus_major_L' in header and 'jaw_rotation' in header and 'head_yaw' in header
     assert (out / 'au_curves.png').stat().st_size > 1000
+    # head pose on all three angles, per frame: the source's against the render's, re-extracted
+    pose = summary['head_pose']
+    assert pose['frames'] >= 23
+    for angle in ('yaw', 'pitch', 'roll'):
+        assert 0.0 <= pose[angle]['median_abs_error_deg'] < 5.0, (angle, pose[angle])
+        assert summary['head_tracking_error_deg_median'][angle] < 3.0
+    calibration = pose['render_pose_calibration']
+    assert np.allclose(np.diag(calibration['gain']), 1.0, atol=0.3) and not calibration['applied']
+    with open(out / 'head_pose.csv', newline='') as handle:
+        table = list(csv.DictReader(handle))
+    assert len(table) == 24 and {'source_pitch', 'neck_command_roll', 'neck_yaw', 'render_pitch'} <= set(table[0])
+    source = read_openface_csv(out / 'source_aus.csv')
+    expected = np.rad2deg(neck_target_from_camera_rotation(rotation_from_euler_xyz(
+        *[source[5][c] for c in ('pose_Rx', 'pose_Ry', 'pose_Rz')])))
+    np.testing.assert_allclose([float(table[5][f'source_{a}']) for a in ('yaw', 'pitch', 'roll')], expected, atol=0.1)
     # the render alone at its full resolution
     assert summary['avatar'] == str(out / 'avatar.mp4') and not (out / 'avatar.part.mp4').exists()
     avatar = cv2.VideoCapture(str(out / 'avatar.mp4'))

@@ -9,13 +9,31 @@ import numpy as np
 
 from face_sim.muscles import neutral_activation
 
-from neck_controller.head_target import face_rotation_from_neck, neck_target_from_camera_rotation
+from neck_controller.head_target import (RenderPoseCalibration, face_rotation_from_neck,
+                                         neck_euler_from_camera_rotation, neck_target_from_camera_rotation)
+
+HEAD_ANGLES = ('yaw', 'pitch', 'roll')
 
 
 def neck_target_from_source_pose(pose_euler):
     """OpenFace pose_Rx/Ry/Rz (rad) of the source -> neck (yaw, pitch, roll) target in rad."""
     from face_perception.head_pose import rotation_from_euler_xyz
     return neck_target_from_camera_rotation(rotation_from_euler_xyz(*pose_euler))
+
+
+def head_euler_from_pose(pose_euler):
+    """OpenFace pose_Rx/Ry/Rz (rad) -> (yaw, pitch, roll) in rad in the neck's convention, unclamped: how
+    the source's and the render's re-extracted head poses are compared."""
+    from face_perception.head_pose import rotation_from_euler_xyz
+    return neck_euler_from_camera_rotation(rotation_from_euler_xyz(*pose_euler))
+
+
+def head_pose_table(result):
+    """(source, render) head (yaw, pitch, roll) in degrees per frame, NaN where that side has no face."""
+    def table(results):
+        return np.array([np.rad2deg(head_euler_from_pose(r.pose_euler)) if r.success else np.full(3, np.nan)
+                         for r in results]).reshape(-1, 3)
+    return table(result.source_results), table(result.transfer_results)
 
 
 @dataclass
@@ -28,6 +46,8 @@ class TransferResult:
     head_actual_deg: np.ndarray
     timestamps: np.ndarray
     neutral_result: object = None   # the neutral face held still (frontal), read like the renders: skill's baseline
+    head_commands_deg: np.ndarray = None   # what the neck was told: the target through the render-pose calibration
+    pose_calibration: dict = None
 
 
 class Transfer:
@@ -46,9 +66,37 @@ class Transfer:
         self.neutral_image = render_neutral(self.model, self.renderer)
         self.neutral_features = neutral_features(self.neutral_image, 'the rendered neutral face')
         self.neck = None
+        self.pose_calibration = RenderPoseCalibration()   # identity: the source pose is the neck's command
+        self.pose_reading = None                            # how the extractor reads the render's pose
         if use_neck:
             from neck_controller.simulation import NeckSimulation
             self.neck = NeckSimulation()
+            from neuroface.paths import load_config
+            calibration = load_config('neck/head_target.yaml')['render_pose_calibration']
+            if calibration['measure'] or calibration['apply']:
+                self.pose_reading = self.calibrate_render_pose(np.deg2rad(calibration['poses_deg']))
+                if calibration['apply']:
+                    self.pose_calibration = self.pose_reading
+
+    def calibrate_render_pose(self, poses):
+        """Render the neutral face at the neck poses `poses` (n, 3 rad), read each back with an image-mode
+        extractor, fit read = G commanded + c (RenderPoseCalibration). Leaves the model at rest."""
+        from face_perception.extractor import AUExtractor
+        from neck_controller.posture import euler_to_matrix
+        self.model.reset()
+        self.model.settle(neutral_activation())
+        commanded, read = [], []
+        with AUExtractor(running_mode='image', neutral=self.neutral_features) as reader:
+            for pose in poses:
+                image = self.renderer.render(head_rotation=face_rotation_from_neck(euler_to_matrix(pose)))
+                found = reader.extract(image)
+                if found.success:
+                    commanded.append(pose)
+                    read.append(head_euler_from_pose(found.pose_euler))
+        self.model.reset()
+        if len(read) < 4:
+            raise RuntimeError(f'the extractor found the face in {len(read)} of {len(poses)} pose-calibration renders')
+        return RenderPoseCalibration.fit(commanded, read)
 
     def run(self, frames, source_results, fps, still=False, progress=True, on_pair=None):
         """Transfer frame i of the iterable `frames` using `source_results[i]`; `on_pair(source,
@@ -66,8 +114,9 @@ class Transfer:
             normalize = len(good) >= 2
             activations[good] = self.network.activations(network_inputs(aus, self.network, normalize))
         last = neutral_activation()
-        pending, targets, actual = [], [], []
+        pending, targets, commands, actual = [], [], [], []
         target = np.zeros(3)
+        command = np.zeros(3)
         # The renders are read back by a second extractor in a worker thread: MediaPipe and the face
         # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
         from face_perception.extractor import AUExtractor
@@ -78,16 +127,18 @@ class Transfer:
                 if source_results[i].success:
                     last = activations[i]
                     target = neck_target_from_source_pose(source_results[i].pose_euler)
+                    command = self.pose_calibration.command_for(head_euler_from_pose(source_results[i].pose_euler))
                 activations[i] = last  # a frame without a face holds the last good expression and pose
                 head = np.eye(3)
                 if self.neck is not None:
-                    self.neck.set_target(*target, degrees=False)
+                    self.neck.set_target(*command, degrees=False)
                     self.neck.run_for(1.0 if still else 1.0 / fps)
                     head = face_rotation_from_neck(self.neck.head_matrix())
                     actual.append(np.rad2deg(matrix_to_euler(self.neck.head_matrix())))
                 else:
                     actual.append(np.zeros(3))
                 targets.append(np.rad2deg(target))
+                commands.append(np.rad2deg(command))
                 if still:
                     self.model.settle(activations[i])
                 else:
@@ -102,7 +153,9 @@ class Transfer:
         with AUExtractor(running_mode='image', neutral=self.neutral_features) as still_reader:
             neutral_result = still_reader.extract(self.neutral_image)
         return TransferResult(count, source_results, transferred, activations, np.array(targets), np.array(actual),
-                              np.arange(count) / fps, neutral_result)
+                              np.arange(count) / fps, neutral_result, np.array(commands).reshape(-1, 3),
+                              None if self.pose_reading is None else
+                              dict(self.pose_reading.summary(), applied=self.pose_calibration is self.pose_reading))
 
 
 def side_by_side_frame(source, render, height=360):
@@ -194,6 +247,15 @@ def write_outputs(out, result, names, still, side_path, avatar_path=None, source
         for i in range(result.frames):
             writer.writerow([i + 1, f'{stamps[i]:.3f}'] + [f'{v:.4f}' for v in result.activations[i]]
                             + [f'{v:.2f}' for v in result.head_targets_deg[i]] + [f'{v:.2f}' for v in result.head_actual_deg[i]])
+    source_pose, render_pose = head_pose_table(result)
+    commands = result.head_commands_deg if result.head_commands_deg is not None else result.head_targets_deg
+    with open(out / 'head_pose.csv', 'w', newline='') as handle:
+        writer = csv.writer(handle)
+        writer.writerow(['frame', 'timestamp'] + [f'{side}_{a}' for side in ('source', 'neck_command', 'neck', 'render')
+                                                  for a in HEAD_ANGLES])
+        for i in range(result.frames):
+            writer.writerow([i + 1, f'{stamps[i]:.3f}'] + [f'{v:.2f}' for v in np.concatenate(
+                [source_pose[i], commands[i], result.head_actual_deg[i], render_pose[i]])])
     both = [i for i in range(result.frames) if result.source_results[i].success and result.transfer_results[i].success]
     summary = {'frames': result.frames, 'source_faces': sum(r.success for r in result.source_results),
                'transfer_faces': sum(r.success for r in result.transfer_results), 'side_by_side': str(side_path),
@@ -210,10 +272,17 @@ def write_outputs(out, result, names, still, side_path, avatar_path=None, source
             summary['au_correlation'] = {au: (round(float(np.corrcoef(src[:, k], dst[:, k])[0, 1]), 3)
                                               if src[:, k].std() > 0 and dst[:, k].std() > 0 else None)
                                          for k, au in enumerate(AU_NAMES)}
-        yaw_error = np.abs(result.head_targets_deg[both, 0] - result.head_actual_deg[both, 0])
-        summary['head_yaw_tracking_error_deg_median'] = round(float(np.median(yaw_error)), 2)
+        commands = result.head_commands_deg if result.head_commands_deg is not None else result.head_targets_deg
+        tracking = np.abs(commands[both] - result.head_actual_deg[both])
+        summary['head_yaw_tracking_error_deg_median'] = round(float(np.median(tracking[:, 0])), 2)
+        summary['head_tracking_error_deg_median'] = {a: round(float(np.median(tracking[:, k])), 2)
+                                                     for k, a in enumerate(HEAD_ANGLES)}
+        summary['head_pose'] = head_pose_summary(source_pose[both], render_pose[both])
+        if result.pose_calibration is not None:
+            summary['head_pose']['render_pose_calibration'] = result.pose_calibration
         if not still:
-            plot_au_curves(out / 'au_curves.png', stamps[both], src, dst)
+            plot_au_curves(out / 'au_curves.png', stamps[both], src, dst, source_pose[both], render_pose[both],
+                           result.head_actual_deg[both])
             summary['au_plot'] = str(out / 'au_curves.png')
     (out / 'summary.json').write_text(json.dumps(summary, indent=1))
     return summary
@@ -260,18 +329,47 @@ def read_both_halves(binary, frames, video, avatar_path, renders=None):
     return result
 
 
-def plot_au_curves(path, t, source, transferred, aus=('AU01', 'AU04', 'AU06', 'AU12', 'AU25', 'AU26')):
+def head_pose_summary(source_deg, render_deg):
+    """Per angle: median, 90th percentile and mean signed error (source - render, deg) over the frames
+    given (a face on both sides), and the correlation of the two curves."""
+    out = {'frames': int(len(source_deg)), 'convention': 'neck yaw/pitch/roll (deg): intrinsic z-y-x, REP-103 axes; '
+           'pitch + nose down, roll + right ear down; both sides read by our extractor'}
+    for k, angle in enumerate(HEAD_ANGLES):
+        diff = source_deg[:, k] - render_deg[:, k]
+        r = (round(float(np.corrcoef(source_deg[:, k], render_deg[:, k])[0, 1]), 3)
+             if len(diff) >= 2 and source_deg[:, k].std() > 0 and render_deg[:, k].std() > 0 else None)
+        out[angle] = {'median_abs_error_deg': round(float(np.median(np.abs(diff))), 2),
+                      'p90_abs_error_deg': round(float(np.percentile(np.abs(diff), 90)), 2),
+                      'mean_signed_error_deg': round(float(diff.mean()), 2),
+                      'source_range_deg': [round(float(source_deg[:, k].min()), 1), round(float(source_deg[:, k].max()), 1)],
+                      'correlation': r}
+    return out
+
+
+def plot_au_curves(path, t, source, transferred, source_pose=None, render_pose=None, neck_pose=None,
+                   aus=('AU01', 'AU04', 'AU06', 'AU12', 'AU25', 'AU26')):
+    """AU curves, source against transferred; with the poses, yaw / pitch / roll below them: the source's,
+    the one re-extracted from the render, and the neck's own."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     from face_perception.action_units import AU_NAMES
-    fig, axes = plt.subplots(len(aus), 1, figsize=(8, 1.6 * len(aus)), sharex=True)
+    angles = HEAD_ANGLES if source_pose is not None else ()
+    fig, axes = plt.subplots(len(aus) + len(angles), 1, figsize=(8, 1.6 * (len(aus) + len(angles))), sharex=True)
     for ax, au in zip(axes, aus):
         k = AU_NAMES.index(au)
         ax.plot(t, source[:, k], label='source')
         ax.plot(t, transferred[:, k], label='transferred')
         ax.set_ylabel(au)
         ax.set_ylim(0, 5)
+    for k, (ax, angle) in enumerate(zip(axes[len(aus):], angles)):
+        ax.plot(t, source_pose[:, k], label='source')
+        ax.plot(t, render_pose[:, k], label='re-extracted from the render')
+        if neck_pose is not None:
+            ax.plot(t, neck_pose[:, k], color='0.5', lw=0.8, ls='--', label='neck')
+        ax.set_ylabel(f'{angle} (deg)')
+        if k == 0:
+            ax.legend(loc='upper right', ncol=3, fontsize=7)
     axes[0].legend(loc='upper right', ncol=2)
     axes[-1].set_xlabel('time (s)')
     fig.tight_layout()
