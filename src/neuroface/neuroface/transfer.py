@@ -119,8 +119,11 @@ class Transfer:
         command = np.zeros(3)
         # The renders are read back by a second extractor in a worker thread: MediaPipe and the face
         # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
+        from face_perception.action_units import AUMapping
         from face_perception.extractor import AUExtractor
-        reader = AUExtractor(running_mode='image' if still else 'video', neutral=self.neutral_features)
+        render_mapping = AUMapping.for_domain('renders')   # the mapping the network's training renders were read with
+        reader = AUExtractor(running_mode='image' if still else 'video', neutral=self.neutral_features,
+                             mapping=render_mapping)
         with reader, ThreadPoolExecutor(max_workers=1) as worker:  # one worker: frames read in order
             for i, frame in tqdm(zip(range(count), frames), total=count, desc='transfer', unit='frame',
                                  disable=not progress):
@@ -150,7 +153,7 @@ class Transfer:
             transferred = [future.result() for future in pending]
         if len(transferred) != count:
             raise ValueError(f'the input gave {len(transferred)} frames on its second reading, {count} on its first')
-        with AUExtractor(running_mode='image', neutral=self.neutral_features) as still_reader:
+        with AUExtractor(running_mode='image', neutral=self.neutral_features, mapping=render_mapping) as still_reader:
             neutral_result = still_reader.extract(self.neutral_image)
         return TransferResult(count, source_results, transferred, activations, np.array(targets), np.array(actual),
                               np.arange(count) / fps, neutral_result, np.array(commands).reshape(-1, 3),
