@@ -4,6 +4,7 @@ and mouth and subdivided; units are centimetres (the bundle's own), head frame x
 The first 468 vertices of every mesh built here are the canonical landmarks, in landmark order, so a
 detector's landmark i can be compared with vertex i directly.
 """
+import os
 import zipfile
 from dataclasses import dataclass
 
@@ -25,13 +26,31 @@ N_LANDMARKS = 468
 
 
 def load_canonical_mesh(bundle_path=None):
-    """(vertices 468x3 cm, uv 468x2 with v downward as in the UV layout image, triangles 898x3)."""
-    from mediapipe.modules.face_geometry.protos import geometry_pipeline_metadata_pb2
+    """(vertices 468x3 cm, uv 468x2 with v downward as in the UV layout image, triangles 898x3).
+
+    Decoded from the bundle once and kept in the cache, keyed by the sha256 of the proto inside it:
+    decoding needs mediapipe's protos, and importing them runs mediapipe/__init__.py (mp.solutions,
+    matplotlib.pyplot), 1.9 s of the simulator's 4.7 s start-up on a loaded 2-core machine."""
     if bundle_path is None:
         from neuroface.assets import face_landmarker_model
         bundle_path = face_landmarker_model()
     with zipfile.ZipFile(bundle_path) as bundle:
         blob = bundle.read('geometry_pipeline_metadata_landmarks.binarypb')
+    import hashlib
+    from neuroface.paths import cache_dir
+    cached = cache_dir() / f'canonical_mesh_{hashlib.sha256(blob).hexdigest()[:16]}.npz'
+    if cached.is_file():
+        with np.load(cached) as data:
+            return data['vertices'], data['uv'], data['triangles']
+    vertices, uv, triangles = _decode_canonical_mesh(blob)
+    partial = cached.with_name(cached.stem + f'.{os.getpid()}.part.npz')
+    np.savez(partial, vertices=vertices, uv=uv, triangles=triangles)
+    os.replace(partial, cached)       # whole or not at all, for processes starting side by side
+    return vertices, uv, triangles
+
+
+def _decode_canonical_mesh(blob):
+    from mediapipe.modules.face_geometry.protos import geometry_pipeline_metadata_pb2
     metadata = geometry_pipeline_metadata_pb2.GeometryPipelineMetadata()
     metadata.ParseFromString(blob)
     mesh = metadata.canonical_mesh

@@ -43,7 +43,8 @@ def config_file(name):
 
 
 def load_config(name):
-    """Read one YAML file of `config/` into a dict."""
+    """Read one YAML file of `config/` into a dict (libyaml's parser where PyYAML has it: the pure-Python
+    one took ~0.2 s a file, 1.5 s of a loaded simulator's start-up)."""
     import yaml
     with open(config_file(name)) as handle:
-        return yaml.safe_load(handle)
+        return yaml.load(handle, Loader=getattr(yaml, 'CSafeLoader', yaml.SafeLoader))
