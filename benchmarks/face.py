@@ -1,5 +1,6 @@
 """Face benchmark: tissue solve ms/frame (warm-started, per video frame), render ms/frame at 256x256 and
-640x480, solve+render frames/s, node count.  Prints one JSON object (--json) on one core."""
+640x480, solve+render frames/s (median of 3 rounds of 30 frames), node count, for the full head and for
+the face mask alone in the same run.  Prints one JSON object (--json) on one core."""
 import argparse
 import json
 import os
@@ -37,21 +38,32 @@ def main():
               'springs': int(len(model.spring_i)), 'iterations_per_frame': model.iterations_per_frame,
               'solve_ms_median': round(1e3 * float(np.median(solve)), 2),
               'solve_ms_p90': round(1e3 * float(np.percentile(solve, 90)), 2)}
-    for w, h in ((256, 256), (640, 480)):
-        renderer = FaceRenderer(w, h, model=model)
-        renderer.render()
-        times = []
-        for _ in range(20):
-            t0 = time.perf_counter()
+    # the full head (config/face/head.yaml) and the face mask alone, timed in the same run
+    from face_sim.head_scene import load_head_config
+    variants = {'': dict(load_head_config(), enabled=True), '_face_only': dict(load_head_config(), enabled=False)}
+    for suffix, head in variants.items():
+        for w, h in ((256, 256), (640, 480)):
+            renderer = FaceRenderer(w, h, model=model, head_config=head)
             renderer.render()
-            times.append(time.perf_counter() - t0)
-        result[f'render_ms_{w}x{h}_median'] = round(1e3 * float(np.median(times)), 2)
-    renderer = FaceRenderer(256, 256, model=model)
-    t0 = time.perf_counter()
-    for a in trajectory[:30]:
-        model.step(a)
-        renderer.render()
-    result['solve_render_fps_256'] = round(30 / (time.perf_counter() - t0), 1)
+            times = []
+            for _ in range(20):
+                t0 = time.perf_counter()
+                renderer.render()
+                times.append(time.perf_counter() - t0)
+            result[f'render_ms_{w}x{h}{suffix}_median'] = round(1e3 * float(np.median(times)), 2)
+    # solve + render, alternating the two variants in rounds so that load on a shared machine hits both alike
+    renderers = {suffix: FaceRenderer(256, 256, model=model, head_config=head) for suffix, head in variants.items()}
+    rates = {suffix: [] for suffix in variants}
+    for _ in range(3):
+        for suffix, renderer in renderers.items():
+            t0 = time.perf_counter()
+            for a in trajectory[:30]:
+                model.step(a)
+                renderer.render()
+            rates[suffix].append(30 / (time.perf_counter() - t0))
+    for suffix, values in rates.items():
+        result[f'solve_render_fps_256{suffix}'] = round(float(np.median(values)), 1)
+    result['full_head_over_face_only_fps'] = round(result['solve_render_fps_256'] / result['solve_render_fps_256_face_only'], 3)
     print(json.dumps(result))
 
 

@@ -52,6 +52,8 @@ def main():
     parser.add_argument('--openface', required=True, help='path of OpenFace FeatureExtraction')
     parser.add_argument('--size', type=int, default=512, help='square render size (default 512)')
     parser.add_argument('--out', default='out/face_reader', help='folder for renders, table and sheet')
+    parser.add_argument('--head', choices=('config', 'on', 'off'), default='config',
+                        help='draw the head, neck and shoulders (config/face/head.yaml enabled), force it on, or off')
     parser.add_argument('--json', action='store_true', help='print only the JSON object')
     args = parser.parse_args()
     from face_controller.face_pipeline import rendered_neutral_features
@@ -65,7 +67,11 @@ def main():
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     model = FaceModel()
-    renderer = FaceRenderer(args.size, args.size, model=model)
+    from face_sim.head_scene import load_head_config
+    head = load_head_config()
+    if args.head != 'config':
+        head = dict(head, enabled=args.head == 'on')
+    renderer = FaceRenderer(args.size, args.size, model=model, head_config=head)
     extractor = AUExtractor(running_mode='image', neutral=rendered_neutral_features(model, renderer))
     listed = items()
     paths, ours = [], []
@@ -84,7 +90,7 @@ def main():
     ours, theirs = np.array(ours), np.array(theirs)
     rise = {'openface': theirs - theirs[0], 'ours': ours - ours[0]}
     index = {au: k for k, au in enumerate(AU_NAMES)}
-    result = {'size': args.size, 'renders': str(out), 'neutral': {
+    result = {'size': args.size, 'head': bool(head.get('enabled', True)), 'renders': str(out), 'neutral': {
         reader: {au: round(float(v), 2) for au, v in zip(AU_NAMES, values[0])}
         for reader, values in (('openface', theirs), ('ours', ours))}}
     table = []

@@ -54,8 +54,13 @@ class HeadSimulation:
     def head_rotation(self):
         return face_rotation_from_neck(self.neck.head_matrix())
 
-    def render(self, head_rotation=None):
-        return self.renderer.render(head_rotation=self.head_rotation() if head_rotation is None else head_rotation)
+    def render(self, head_rotation=None, neck_angles=None):
+        """The face on the simulated neck: the head turned by `head_rotation` (default the skull's now) and the
+        neck's skin posed by `neck_angles` (24 joint angles; default the neck's now)."""
+        if neck_angles is None:
+            neck_angles = self.neck.data.qpos.copy()
+        return self.renderer.render(head_rotation=self.head_rotation() if head_rotation is None else head_rotation,
+                                    neck_angles=neck_angles)
 
     def joint_state(self):
         return self.neck.joint_state()

@@ -70,6 +70,25 @@ def _baked_lights(lighting):
     return np.asarray(lighting['ambient'], float), np.array(directions), np.array(colours)
 
 
+class BakedLighting:
+    """Per-vertex light (rgb, 0..1) for world-frame normals: ambient + Lambert key and fill lights, the
+    key optionally dimmed per vertex (a shadow) and the ambient and fill scaled (occlusion)."""
+
+    def __init__(self, lighting):
+        self.ambient, self.directions, self.colours = _baked_lights(lighting)
+        self.key_direction = self.directions[0]
+
+    def __call__(self, normals, key_visibility=None, ambient_scale=None):
+        lambert = np.maximum(normals @ self.directions.T, 0.0)
+        if key_visibility is None and ambient_scale is None:
+            return np.clip(self.ambient[None, :] + lambert @ self.colours, 0.0, 1.0)
+        key = lambert[:, :1] * self.colours[:1] * (1.0 if key_visibility is None else key_visibility[:, None])
+        rest = self.ambient[None, :] + lambert[:, 1:] @ self.colours[1:]
+        if ambient_scale is not None:
+            rest = rest * ambient_scale[:, None]
+        return np.clip(key + rest, 0.0, 1.0)
+
+
 def _install_single_sample_framebuffer(renderer):
     """pyrender renders into a 4x multisample framebuffer and blits it, then reads depth too; one
     single-sample framebuffer read back colour-only costs a fraction of that on llvmpipe."""
@@ -116,7 +135,7 @@ def _install_single_sample_framebuffer(renderer):
 class FaceRenderer:
     """Renders the skin of a `FaceModel` (or any N x 3 vertex array in its topology) with eyes and mouth."""
 
-    def __init__(self, width=256, height=256, model=None, config=None):
+    def __init__(self, width=256, height=256, model=None, config=None, head_config=None):
         import pyrender
         import trimesh
         from .texture import paint_skin_texture
@@ -136,11 +155,17 @@ class FaceRenderer:
         self.texture_image = texture_image
         uv_gl = np.column_stack([surface.uv[:, 0], 1.0 - surface.uv[:, 1]])   # pyrender flips the image
         self._uv = uv_gl.astype(np.float32)
+        from .head_scene import HeadScene, load_head_config
+        head_cfg = head_config or load_head_config()
+        with_head = bool(head_cfg.get('enabled', True))
+        # with a head around it, the skin is drawn from both sides: through the mouth corners and canthi one
+        # sees the inside of the cheeks and lids, which would otherwise show the wall behind the head
         material = pyrender.MetallicRoughnessMaterial(
             baseColorTexture=pyrender.Texture(source=texture_image, source_channels='RGB'),
-            metallicFactor=0.0, roughnessFactor=0.75, baseColorFactor=[1.0, 1.0, 1.0, 1.0])
+            metallicFactor=0.0, roughnessFactor=0.75, baseColorFactor=[1.0, 1.0, 1.0, 1.0], doubleSided=with_head)
         n_vertices = len(surface.vertices)
         self._lights = _baked_lights(cfg['lighting'])
+        self.lighting = BakedLighting(cfg['lighting'])
         # triangle -> vertex incidence, so vertex normals are one sparse product per frame
         import scipy.sparse as sp
         rows = self.triangles.T.ravel()
@@ -202,12 +227,21 @@ class FaceRenderer:
         scene.add_node(pyrender.Node(mesh=teeth_arc(centre[1] + 0.55, centre[1] - 0.05, z_teeth)), parent_node=self.head)
         self.lower_teeth = pyrender.Node(mesh=teeth_arc(centre[1] - 0.05, centre[1] - 0.6, z_teeth - 0.05))
         scene.add_node(self.lower_teeth, parent_node=self.head)
+        # the cranium, hair, ears, neck, shirt and wall around the face (config/face/head.yaml)
+        self.head_scene = None
+        cam = dict(cfg['camera'])
+        if with_head:
+            cam.update(head_cfg.get('camera') or {})     # head-and-shoulders framing
+            self.head_scene = HeadScene(scene, self.head, model, {**cfg, 'camera': cam}, texture_image,
+                                        self.lighting, head_cfg)
         # camera and lights (fixed in the world; the head turns)
-        cam = cfg['camera']
         camera_pose = np.eye(4)
         camera_pose[:3, 3] = np.asarray(cam['target']) + np.array([0, 0, cam['distance_cm']])
+        far = cam['distance_cm'] * 2
+        if self.head_scene is not None:
+            far = max(far, cam['distance_cm'] + self.head_scene.backdrop_distance + 20.0)
         self.camera = pyrender.PerspectiveCamera(yfov=np.radians(cam['yfov_deg']), aspectRatio=self.width / self.height,
-                                                 znear=cam['distance_cm'] * 0.5, zfar=cam['distance_cm'] * 2)
+                                                 znear=cam['distance_cm'] * 0.5, zfar=far)
         scene.add(self.camera, pose=camera_pose)
         for key in ('key', 'fill'):
             light = cfg['lighting'][key]
@@ -296,9 +330,11 @@ class FaceRenderer:
             _SHARED['renderer'] = renderer
         return renderer
 
-    def render(self, vertices=None, head_rotation=None, jaw_pose=None):
+    def render(self, vertices=None, head_rotation=None, jaw_pose=None, neck_angles=None):
         """vertices: N x 3 skin (cm, head frame), default the model's current skin; head_rotation: 3x3 or
-        quaternion (w, x, y, z) from the neck; jaw_pose: (R, t), default the model's.  Returns H x W x 3 uint8."""
+        quaternion (w, x, y, z) from the neck; jaw_pose: (R, t), default the model's; neck_angles: the neck
+        model's 24 joint angles (qpos order) that pose the neck's skin, default the head rotation shared
+        among the vertebrae.  Returns H x W x 3 uint8."""
         from OpenGL import GL
         if vertices is None:
             vertices = self.model.skin
@@ -309,6 +345,8 @@ class FaceRenderer:
             raise ValueError('vertices contain NaN or inf')
         head = np.eye(4)
         head[:3, :3] = _as_rotation(head_rotation)
+        if self.head_scene is not None:
+            head, body_rotations, body_positions = self.head_scene.head_pose(head[:3, :3], neck_angles)
         self.scene.set_pose(self.head, head)
         R, t = jaw_pose if jaw_pose is not None else self.model.jaw_pose
         jaw = np.eye(4)
@@ -322,7 +360,10 @@ class FaceRenderer:
         cross = self._triangle_cross(vertices)
         normals = self._normals(cross)
         shade = 1.0 - self.fold_darkening(vertices, normals, cross)
-        self._interleaved[:, 5:8] = self._vertex_colours(normals @ head[:3, :3].T)[:, :3] * shade[:, None]
+        if self.head_scene is not None:   # the seam's normals are shared with the cranium shell
+            normals = self.head_scene.face_normals(vertices, cross)
+            self.head_scene.update(vertices, normals, shade, head, body_rotations, body_positions)
+        self._interleaved[:, 5:8] = self.lighting(normals @ head[:3, :3].T) * shade[:, None]
         primitive = self._face_primitive
         if primitive._in_context():
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, primitive._buffers[0])

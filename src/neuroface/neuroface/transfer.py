@@ -132,11 +132,12 @@ class Transfer:
                     target = neck_target_from_source_pose(source_results[i].pose_euler)
                     command = self.pose_calibration.command_for(head_euler_from_pose(source_results[i].pose_euler))
                 activations[i] = last  # a frame without a face holds the last good expression and pose
-                head = np.eye(3)
+                head, neck_angles = np.eye(3), None
                 if self.neck is not None:
                     self.neck.set_target(*command, degrees=False)
                     self.neck.run_for(1.0 if still else 1.0 / fps)
                     head = face_rotation_from_neck(self.neck.head_matrix())
+                    neck_angles = self.neck.data.qpos.copy()   # the neck's skin on the simulated vertebrae
                     actual.append(np.rad2deg(matrix_to_euler(self.neck.head_matrix())))
                 else:
                     actual.append(np.zeros(3))
@@ -146,7 +147,7 @@ class Transfer:
                     self.model.settle(activations[i])
                 else:
                     self.model.step(activations[i])
-                image = self.renderer.render(head_rotation=head)
+                image = self.renderer.render(head_rotation=head, neck_angles=neck_angles)
                 if on_pair is not None:
                     on_pair(frame, image)
                 pending.append(worker.submit(reader.extract, image, None if still else i * 1000.0 / fps))
