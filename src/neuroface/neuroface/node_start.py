@@ -6,10 +6,9 @@ KeyboardInterrupt in the middle of an import: a traceback in the launch log and 
 Called from each package's nodes/__init__.py, which a console script imports before the node module's
 own imports; it acts only when the main program is a console script of that package's nodes, never in a
 test or in `neuroface graph --one-process` importing the same modules. No imports beyond the standard library."""
-import os
+import os       # os, signal and sys only: a stress run caught a SIGINT while this module imported threading
 import signal
 import sys
-import threading
 
 
 def _exit_now(signum, frame):
@@ -17,9 +16,8 @@ def _exit_now(signum, frame):
 
 
 def exit_quietly_until_started(package):
-    main = sys.modules.get('__main__')
-    script = getattr(main, '__file__', None)
-    if not script or threading.current_thread() is not threading.main_thread():
+    script = getattr(sys.modules.get('__main__'), '__file__', None)
+    if not script:
         return
     try:
         with open(script, 'rb') as handle:
@@ -29,5 +27,8 @@ def exit_quietly_until_started(package):
     # a console script written by pip / setuptools: `from <package>.nodes.<node> import main`
     if f'from {package}.nodes.'.encode() not in head:
         return
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, _exit_now)
+    try:
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, _exit_now)
+    except ValueError:   # not the main thread: leave the handlers alone
+        pass

@@ -15,6 +15,7 @@ class StartUpInterrupted(BaseException):
 
 
 _building = threading.Event()
+_interrupted = threading.Event()   # a signal arrived while building (its exception may come back wrapped)
 
 
 def init(args=None):
@@ -25,6 +26,7 @@ def init(args=None):
         stop.set()
         if _building.is_set():      # the constructor (MediaPipe, the face model, a GL context) can take
             _building.clear()       # seconds on a loaded machine: abandon it rather than finish it
+            _interrupted.set()
             raise StartUpInterrupted()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, on_signal)
@@ -38,14 +40,18 @@ def build(name, node_class, errors=(ValueError,)):
     _building.set()
     try:
         return node_class()
-    except StartUpInterrupted:
-        print(f'{name}: stopped while starting', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(0)
-    except errors as error:
-        print(f'{name}: {error}', flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
+    except BaseException as error:
+        # raised inside a C extension's module init (mujoco's pybind11 turned it into 'ImportError:
+        # initialization failed', in a stress run) the interruption comes back as another exception
+        if _interrupted.is_set():
+            print(f'{name}: stopped while starting', flush=True)
+            rclpy.try_shutdown()
+            raise SystemExit(0) from None
+        if isinstance(error, errors):
+            print(f'{name}: {error}', flush=True)
+            rclpy.try_shutdown()
+            raise SystemExit(2) from None
+        raise
     finally:
         _building.clear()
 
