@@ -114,9 +114,10 @@ def one_run(target, video, delay, log_path):
     log.close()
     text = log_path.read_text(errors='replace')
     # launch: "process[x] failed to terminate '5.0' seconds after receiving 'SIGINT', escalating to 'SIGTERM'";
-    # neuroface graph: "graph: <node> did not exit within 10 s of SIGINT: SIGKILL"
+    # neuroface graph (which stops its nodes with SIGTERM): "graph: <node> did not exit within 10 s of SIGTERM: SIGKILL"
     sigterm = text.count("escalating to 'SIGTERM'")
-    sigkill = text.count("escalating to 'SIGKILL'") + text.count('of SIGINT: SIGKILL') + len(killed_by_script)
+    sigkill = (text.count("escalating to 'SIGKILL'") + text.count('of SIGTERM: SIGKILL') + text.count('of SIGINT: SIGKILL')
+               + len(killed_by_script))
     return {
         'target': target, 'sigint_after_s': round(delay, 2), 'exited_before_sigint': early_exit is not None,
         'leader_returncode': leader.returncode,

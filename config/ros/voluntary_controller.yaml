@@ -3,4 +3,5 @@
 voluntary_controller:
   ros__parameters:
     use_sim_time: false   # overridden by the launch argument of the same name
-    rate_hz: 25.0
+    # rate_hz: defaults to config/neck/controller.yaml's (voluntary: rate_hz, 25 Hz), which the offline
+    # simulation reads too; set it here to override it for the node

@@ -12,11 +12,10 @@ class ExpressionControllerNode(Node):
 
     def __init__(self):
         super().__init__('expression_controller')
-        self.declare_parameter('weights', '')  # '' = the shipped network
-        self.declare_parameter('normalize', True)
-        self.declare_parameter('normalize_warmup_frames', 30)
-        self.declare_parameter('hold_time', 0.5)    # s of success=0 before relaxing
-        self.declare_parameter('relax_time', 0.5)   # s to blend to neutral
+        # defaults: config/ros/expression_controller.yaml (weights '' = the shipped network; hold_time s of
+        # success=0 before relaxing, relax_time s to blend to neutral)
+        ros_lifecycle.declare_defaults(self, 'weights', 'normalize', 'normalize_warmup_frames', 'hold_time',
+                                       'relax_time')
         network = ExpressionNetwork.load(self.get_parameter('weights').value or default_weights_path())
         self.controller = ExpressionController(
             network, self.get_parameter('normalize').value, self.get_parameter('normalize_warmup_frames').value,

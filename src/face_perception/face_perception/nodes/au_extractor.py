@@ -31,16 +31,11 @@ class AUExtractorNode(Node):
 
     def __init__(self):
         super().__init__('au_extractor')
-        self.declare_parameter('face_selection', 'largest')  # largest | central | first | id
-        self.declare_parameter('face_id', '')                # the face to follow with face_selection id
-        self.declare_parameter('max_faces', 4)               # faces read per frame (MediaPipe num_faces)
-        self.declare_parameter('face_retention_frames', 4)   # frames a face may go unseen and keep its id
-        self.declare_parameter('rep155', True)               # REP-155 /humans/faces/... where hri_msgs exists
-        self.declare_parameter('normalize', False)           # online per-AU normalization
-        self.declare_parameter('normalize_warmup_frames', 30)
-        # a neutral photo of the subject, against which the chin (AU17) is read; '' = the stream's own
-        # least raised chin so far (face_perception.neutral)
-        self.declare_parameter('neutral_image', '')
+        # defaults and their meaning: config/ros/au_extractor.yaml (face_selection largest | central | first | id,
+        # face_id with id, max_faces per frame, face_retention_frames unseen keeping the id, rep155 output,
+        # online normalize, neutral_image: a neutral photo for the chin (AU17), '' = the stream's own)
+        ros_lifecycle.declare_defaults(self, 'face_selection', 'face_id', 'max_faces', 'face_retention_frames',
+                                       'rep155', 'normalize', 'normalize_warmup_frames', 'neutral_image')
         selection = self.get_parameter('face_selection').value
         if selection not in FACE_SELECTIONS:
             raise ValueError(f'parameter face_selection must be one of {FACE_SELECTIONS}, got {selection!r}')

@@ -162,16 +162,21 @@ def run_processes(source, params_file, duration, stop_timeout=10.0):
 
 
 def stop_processes(processes, timeout):
-    """SIGINT to every node's process group, then SIGKILL to those still running after `timeout` s in all."""
+    """SIGTERM to every node's process group, then SIGKILL to those still running after `timeout` s in all.
+
+    SIGTERM, not SIGINT: the nodes stop the same way on either (ros_lifecycle, node_start), but a node whose
+    interpreter is still starting (site, before any of our code runs) has Python's SIGINT handler, which
+    raised KeyboardInterrupt there (exit 1, a traceback: 1 run in 5 of benchmarks/stop_stress.py), while
+    SIGTERM's default action ends it at once and quietly."""
     for p in processes:
         if p.poll() is None:
-            os.killpg(p.pid, signal.SIGINT)
+            os.killpg(p.pid, signal.SIGTERM)
     deadline = time.monotonic() + timeout
     for p in processes:
         try:
             p.wait(max(0.0, deadline - time.monotonic()))
         except subprocess.TimeoutExpired:
-            print(f'graph: {Path(p.args[0]).name} did not exit within {timeout:g} s of SIGINT: SIGKILL',
+            print(f'graph: {Path(p.args[0]).name} did not exit within {timeout:g} s of SIGTERM: SIGKILL',
                   file=sys.stderr, flush=True)
             try:
                 os.killpg(p.pid, signal.SIGKILL)
