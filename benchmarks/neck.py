@@ -1,7 +1,9 @@
 """Neck benchmark: real-time factor of physics + Hill muscles + reflex at 4 kHz on one core, and
-step-response tracking over a fixed set of head targets; prints one JSON object, writes PNG plots.
+step-response tracking over a fixed set of head targets, a push and a gravity hold, for each voluntary
+controller (config voluntary.controller: state_network, posture_map) side by side; prints one JSON
+object (top-level figures: the configured default), writes PNG plots per controller.
 
-    python benchmarks/neck.py --json [--plots out/neck/]
+    python benchmarks/neck.py --json [--plots out/neck/] [--controllers state_network,posture_map]
 """
 import argparse
 import json
@@ -21,25 +23,35 @@ TARGETS = {                      # name -> (yaw, pitch, roll) degrees
 }
 
 
-def real_time_factor(runs, seconds):
-    """Median RTF of the 4 kHz loop without the 25 Hz voluntary controller, and with it."""
+def controller_config(kind):
+    import copy
+    from neuroface.paths import load_config
+    cfg = copy.deepcopy(load_config('neck/controller.yaml'))
+    cfg['voluntary']['controller'] = kind
+    return cfg
+
+
+def real_time_factor(runs, seconds, controllers):
+    """Median RTF of the 4 kHz loop without the 25 Hz voluntary controller, and with each controller;
+    the runs alternate between them so that a change in machine load falls on all alike."""
     import numpy as np
     from neck_controller.simulation import NeckSimulation
-    results = {}
-    for label, voluntary in (('reflex_loop', False), ('with_voluntary', True)):
-        sim = NeckSimulation(voluntary=voluntary)
-        if not voluntary:
-            sim.reflex.set_command(0.0, np.zeros(len(sim.muscles)), np.zeros(len(sim.muscles)),
-                                   np.full(len(sim.muscles), 0.05))
+    sims = {'reflex_loop': NeckSimulation(voluntary=False)}
+    n_muscles = len(sims['reflex_loop'].muscles)
+    sims['reflex_loop'].reflex.set_command(0.0, np.zeros(n_muscles), np.zeros(n_muscles), np.full(n_muscles, 0.05))
+    for kind in controllers:
+        sims[kind] = NeckSimulation(controller_cfg=controller_config(kind))
+        sims[kind].set_target(30.0, -10.0, 10.0)   # the voluntary controller plans and moves while timed
+    factors = {label: [] for label in sims}
+    for sim in sims.values():
         sim.step(400)                 # warm up (numba dispatch, caches)
-        factors = []
-        for _ in range(runs):
-            n = int(round(seconds / sim.dt))
+    n = int(round(seconds / sims['reflex_loop'].dt))
+    for _ in range(runs):
+        for label, sim in sims.items():
             t0 = time.perf_counter()
             sim.step(n)
-            factors.append(seconds / (time.perf_counter() - t0))
-        results[label] = (statistics.median(factors), factors)
-    return results
+            factors[label].append(seconds / (time.perf_counter() - t0))
+    return {label: (statistics.median(f), f) for label, f in factors.items()}
 
 
 def plot_step(name, res, path):
@@ -70,42 +82,24 @@ def plot_step(name, res, path):
     plt.close(fig)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument('--json', action='store_true', help='print one JSON object (the default output anyway)')
-    parser.add_argument('--plots', default='out/neck/', help='folder for the step-response PNGs')
-    parser.add_argument('--runs', type=int, default=5, help='timing runs for the median real-time factor')
-    parser.add_argument('--seconds', type=float, default=1.0, help='simulated seconds per timing run')
-    args = parser.parse_args(argv)
-    try:
-        import numba
-        numba.set_num_threads(1)
-    except Exception:
-        pass
+def controller_figures(kind, plots_dir):
     from neck_controller.evaluation import gravity_hold, push_response, step_response
-
-    rtf = real_time_factor(args.runs, args.seconds)
-    os.makedirs(args.plots, exist_ok=True)
+    from neck_controller.simulation import NeckSimulation
+    cfg = controller_config(kind)
+    os.makedirs(plots_dir, exist_ok=True)
     tracking, plots = {}, []
     for name, target in TARGETS.items():
-        res = step_response(target)
-        path = os.path.join(args.plots, f'step_{name}.png')
-        plot_step(name, res, path)
+        res = step_response(target, controller_cfg=cfg)
+        path = os.path.join(plots_dir, f'step_{name}.png')
+        plot_step(f'{kind} {name}', res, path)
         plots.append(path)
         tracking[name] = {'target_deg': list(target), 'steady_state_error_deg': round(res['steady_state_error_deg'], 3),
                           'settling_time_s': res['settling_time_s'], 'overshoot_deg': round(res['overshoot_deg'], 3),
                           'activation_range': [round(res['min_activation'], 3), round(res['max_activation'], 3)],
                           'finite': res['finite']}
-    hold = gravity_hold()
-    push = push_response()
-    out = {
-        'benchmark': 'neck',
-        'physics_rate_hz': 4000,
-        'muscles': len(step_response.__globals__['NeckSimulation']().muscles),
-        'dof': 24,
-        'real_time_factor_physics_muscles_reflex': round(rtf['reflex_loop'][0], 2),
-        'real_time_factor_runs': [round(f, 2) for f in rtf['reflex_loop'][1]],
-        'real_time_factor_with_voluntary_25hz': round(rtf['with_voluntary'][0], 2),
+    hold = gravity_hold(sim=NeckSimulation(controller_cfg=cfg))
+    push = push_response(sim=NeckSimulation(controller_cfg=cfg))
+    return {
         'tracking': tracking,
         'worst': {
             'steady_state_error_deg': max(v['steady_state_error_deg'] for v in tracking.values()),
@@ -117,9 +111,63 @@ def main(argv=None):
                  if k in ('force_n', 'push_duration_s', 'max_deviation_deg', 'recovery_time_s', 'final_error_deg')},
         'plots': plots,
     }
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--json', action='store_true', help='print one JSON object (the default output anyway)')
+    parser.add_argument('--plots', default='out/neck/', help='folder for the step-response PNGs (one folder per controller)')
+    parser.add_argument('--runs', type=int, default=5, help='timing runs for the median real-time factor')
+    parser.add_argument('--seconds', type=float, default=1.0, help='simulated seconds per timing run')
+    parser.add_argument('--controllers', default='state_network,posture_map',
+                        help='comma-separated voluntary controllers to measure side by side')
+    args = parser.parse_args(argv)
+    try:
+        import numba
+        numba.set_num_threads(1)
+    except Exception:
+        pass
+    from neuroface.paths import load_config
+    default = load_config('neck/controller.yaml')['voluntary'].get('controller', 'posture_map')
+    controllers = [c.strip() for c in args.controllers.split(',') if c.strip()]
+    rtf = real_time_factor(args.runs, args.seconds, controllers)
+    figures = {}
+    for kind in controllers:
+        figures[kind] = {'real_time_factor_with_voluntary_25hz': round(rtf[kind][0], 2),
+                         'real_time_factor_runs': [round(f, 2) for f in rtf[kind][1]],
+                         **controller_figures(kind, os.path.join(args.plots, kind))}
+    side = {
+        'worst_steady_state_error_deg': {k: v['worst']['steady_state_error_deg'] for k, v in figures.items()},
+        'worst_settling_time_s': {k: v['worst']['settling_time_s'] for k, v in figures.items()},
+        'worst_overshoot_deg': {k: v['worst']['overshoot_deg'] for k, v in figures.items()},
+        'push_max_deviation_deg': {k: v['push']['max_deviation_deg'] for k, v in figures.items()},
+        'push_recovery_time_s': {k: v['push']['recovery_time_s'] for k, v in figures.items()},
+        'gravity_hold_max_error_deg': {k: v['gravity_hold_max_error_deg'] for k, v in figures.items()},
+        'real_time_factor_with_voluntary_25hz': {k: v['real_time_factor_with_voluntary_25hz'] for k, v in figures.items()},
+    }
+    out = {
+        'benchmark': 'neck',
+        'physics_rate_hz': 4000,
+        'muscles': len(step_response_muscles()),
+        'dof': 24,
+        'default_controller': default,
+        'real_time_factor_physics_muscles_reflex': round(rtf['reflex_loop'][0], 2),
+        'real_time_factor_runs': [round(f, 2) for f in rtf['reflex_loop'][1]],
+        'side_by_side': side,
+        'controllers': figures,
+    }
+    if default in figures:     # the figures earlier versions printed at the top level: the default's
+        chosen = figures[default]
+        out.update({k: chosen[k] for k in ('real_time_factor_with_voluntary_25hz', 'tracking', 'worst',
+                                          'gravity_hold_max_error_deg', 'push', 'plots')})
     json.dump(out, sys.stdout)
     sys.stdout.write('\n')
     return 0
+
+
+def step_response_muscles():
+    from neck_controller.model import build_neck
+    return build_neck().muscles.names
 
 
 if __name__ == '__main__':

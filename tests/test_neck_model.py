@@ -61,9 +61,18 @@ def test_reflex_law_and_clipping():
     assert np.all(reflex.update(0.001, 0.00025) == 1.0)
 
 
+def controller_cfg(kind):
+    import copy
+    from neuroface.paths import load_config
+    cfg = copy.deepcopy(load_config('neck/controller.yaml'))
+    cfg['voluntary']['controller'] = kind
+    return cfg
+
+
+@pytest.mark.parametrize('kind', ['posture_map', 'state_network'])
 @pytest.mark.parametrize('target', [(60, 0, 0), (0, -40, 0), (0, 0, 30), (30, -20, 15)])
-def test_step_response_meets_tracking_targets(target):
-    res = step_response(target, duration=1.0)
+def test_step_response_meets_tracking_targets(target, kind):
+    res = step_response(target, duration=1.0, controller_cfg=controller_cfg(kind))
     assert res['finite']
     assert res['steady_state_error_deg'] < 2.0
     assert res['settling_time_s'] < 0.5
@@ -75,8 +84,10 @@ def test_neutral_target_holds_against_gravity():
     assert gravity_hold(duration=1.5)['max_error_deg'] < 2.0
 
 
-def test_push_on_skull_is_rejected():
-    res = push_response(force=(0.0, 100.0, 0.0), push_duration=0.1, settle_time=1.2)
+@pytest.mark.parametrize('kind', ['posture_map', 'state_network'])
+def test_push_on_skull_is_rejected(kind):
+    res = push_response(force=(0.0, 100.0, 0.0), push_duration=0.1, settle_time=1.2,
+                        sim=NeckSimulation(controller_cfg=controller_cfg(kind)))
     assert res['max_deviation_deg'] > 2.0          # the push does move the head
     assert res['recovery_time_s'] < 1.0
     assert res['final_error_deg'] < 2.0
@@ -113,5 +124,53 @@ def test_training_is_reproducible_from_the_seed():
     np.testing.assert_array_equal(a, a2)
     w1, _ = fit(x, a, 3, [8], 5, 1e-2, 8)
     w2, _ = fit(x, a, 3, [8], 5, 1e-2, 8)
+    for key in w1:
+        np.testing.assert_array_equal(w1[key], w2[key])
+
+
+def test_shipped_state_network_has_the_thesis_interface(built):
+    """Inputs: posture (24), velocity (24), desired change now and one tick ahead (6); outputs per muscle:
+    feedforward in [0, 1], strain set-point, strain-rate set-point."""
+    from neck_controller.voluntary import DATA_DIR, StateNetwork
+    from neuroface.paths import load_config
+    net = StateNetwork.load(DATA_DIR / load_config('neck/controller.yaml')['voluntary']['state_network'])
+    assert net.in_mean.shape == (54,) and net.n == 72
+    assert list(net.meta['meta_muscles']) == built[2].names
+    ff, strain, rate = net(np.zeros(54))
+    assert ff.shape == strain.shape == rate.shape == (72,) and np.all((ff >= 0) & (ff <= 1))
+    # a desired yaw to the left lengthens the right sternocleidomastoid and shortens the left one's
+    # strain-rate set-point sign follows the change one tick ahead
+    names = built[2].names
+    left, right = names.index('sternocleidomastoid_sternal_L'), names.index('sternocleidomastoid_sternal_R')
+    turn = np.zeros(54)
+    turn[48 + 3] = np.deg2rad(5.0)         # the head should be 5 deg further left one tick from now
+    _, _, rate_turn = net(turn)
+    assert np.sign(rate_turn[left] - rate[left]) != np.sign(rate_turn[right] - rate[right])
+
+
+def test_equilibrium_at_zero_velocity_is_the_static_one(built):
+    import mujoco
+    from neck_controller.equilibrium import equilibrium_activations
+    spec, model, muscles = built
+    data = mujoco.MjData(model)
+    q = np.random.default_rng(4).uniform(-0.05, 0.05, model.nq)
+    static = equilibrium_activations(model, data, muscles, q)
+    moving = equilibrium_activations(model, data, muscles, q, qvel=np.zeros(model.nv))
+    for a, b in zip(static, moving):
+        np.testing.assert_array_equal(a, b)
+
+
+def test_state_network_training_is_reproducible_from_the_seed():
+    from neck_controller.train import fit_state_network, generate_state_samples
+    from neuroface.paths import load_config
+    cfg = load_config('neck/controller.yaml')['training']
+    box = {'yaw': 60.0, 'pitch': 40.0, 'roll': 30.0}
+    first = generate_state_samples(10, 3, box, 0.05, 3e-3, 0.04, cfg['state_network']['sampling'])
+    second = generate_state_samples(10, 3, box, 0.05, 3e-3, 0.04, cfg['state_network']['sampling'])
+    for a, b in zip(first[:5], second[:5]):
+        np.testing.assert_array_equal(a, b)
+    assert first[0].shape == (10, 54) and first[1].shape == (10, 72)
+    w1, _, _ = fit_state_network(*first[:4], 3, [8], 4, 1e-2, 4)
+    w2, _, _ = fit_state_network(*first[:4], 3, [8], 4, 1e-2, 4)
     for key in w1:
         np.testing.assert_array_equal(w1[key], w2[key])

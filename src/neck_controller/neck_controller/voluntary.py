@@ -1,9 +1,16 @@
 """The 25 Hz voluntary controller (Heads Up!'s high level), ros2_control style.
 
-From the current posture and the desired head orientation it plans a minimum-jerk head motion,
-and for each 25 Hz tick sends the reflex level (1) feedforward activations predicted by a small
-network trained offline on the model's own static-equilibrium solutions (`neuroface neck-train`),
-and (2) the muscle strain and strain-rate set-points of the planned posture, from the kinematics.
+From the measured posture and the head target it plans a minimum-jerk head motion; each 25 Hz tick
+sends the reflex level feedforward activations and muscle strain / strain-rate set-points. Two
+set-point generators, chosen by config `voluntary.controller`:
+
+- `state_network` (thesis 3.2): one network takes the current posture (24 joint angles), velocity
+  (24) and the desired change of head orientation (planned now and one tick ahead, minus actual:
+  6) and outputs the feedforward activations, the strain set-points (as a change from the strains
+  of the current posture) and the strain-rate set-points. Trained on data the model generates
+  itself (`neuroface neck-train --controller state_network`).
+- `posture_map` (the first version): the set-points come from the kinematics of a posture solved
+  with fixed per-joint shares, the feedforward from a network of the planned orientation alone.
 """
 from pathlib import Path
 
@@ -39,9 +46,59 @@ class MLP:
         return h
 
 
+class StateNetwork:
+    """Numpy inference of the thesis-structured network (train.fit_state_network): tanh hidden layers;
+    outputs [feedforward (sigmoid) | strain change | strain rate] per muscle, the last two de-standardised."""
+
+    def __init__(self, weights, biases, in_mean, in_std, out_mean, out_std, n_muscles, meta=None,
+                 strain_output='change'):
+        self.weights = [np.asarray(w, dtype=float) for w in weights]
+        self.biases = [np.asarray(b, dtype=float) for b in biases]
+        self.in_mean, self.in_std = np.asarray(in_mean, dtype=float), np.asarray(in_std, dtype=float)
+        self.out_mean, self.out_std = np.asarray(out_mean, dtype=float), np.asarray(out_std, dtype=float)
+        self.n = int(n_muscles)
+        self.meta = meta or {}
+        # 'change': the strain output is the set-point minus the current posture's strains; 'absolute': the set-point
+        self.strain_output = str(strain_output)
+
+    @classmethod
+    def load(cls, path):
+        with np.load(path, allow_pickle=False) as z:
+            n = int(z['n_layers'])
+            meta = {k: z[k] for k in z.files if k.startswith('meta_')}
+            return cls([z[f'w{i}'] for i in range(n)], [z[f'b{i}'] for i in range(n)], z['in_mean'], z['in_std'],
+                       z['out_mean'], z['out_std'], int(z['n_muscles']), meta,
+                       str(z['strain_output']) if 'strain_output' in z.files else 'change')
+
+    def __call__(self, x):
+        """(feedforward, strain output (see strain_output), strain rate) for inputs [qpos, qvel, change now,
+        change ahead]."""
+        h = (np.asarray(x, dtype=float) - self.in_mean) / self.in_std
+        last = len(self.weights) - 1
+        for i, (w, b) in enumerate(zip(self.weights, self.biases)):
+            h = h @ w + b
+            if i < last:
+                h = np.tanh(h)
+        n = self.n
+        feedforward = 1.0 / (1.0 + np.exp(-h[..., :n]))
+        rest = h[..., n:] * self.out_std + self.out_mean
+        return feedforward, rest[..., :n], rest[..., n:]
+
+
+def state_network_inputs(qpos, qvel, change_now, change_ahead):
+    """The state network's input vector: posture (rad), velocity (rad/s), desired change now and one
+    tick ahead (head euler, rad)."""
+    return np.concatenate([qpos, qvel, change_now, change_ahead])
+
+
 def min_jerk(s):
     s = min(max(s, 0.0), 1.0)
     return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def _data_path(name):
+    path = Path(name)
+    return path if path.is_absolute() else DATA_DIR / path
 
 
 class VoluntaryController:
@@ -51,8 +108,13 @@ class VoluntaryController:
         self.state = 'unconfigured'
 
     def configure(self, model, muscles, rotation_share, params, network=None, feedforward_fn=None):
-        """`network`: an MLP (or None to load params['network']); `feedforward_fn(ypr, qpos)` overrides it."""
+        """`params['controller']` picks the set-point generator (default posture_map). `network`: its
+        network (MLP or StateNetwork; None loads params['network'] / params['state_network']);
+        `feedforward_fn(ypr, qpos)` overrides posture_map's feedforward network."""
         import mujoco
+        self.kind = params.get('controller', 'posture_map')
+        if self.kind not in ('posture_map', 'state_network'):
+            raise ValueError(f"voluntary.controller must be posture_map or state_network, got {self.kind!r}")
         self.model = model
         self.scratch = mujoco.MjData(model)
         self.muscles = muscles
@@ -64,10 +126,13 @@ class VoluntaryController:
         self.integral_limit = np.deg2rad(float(params.get('integral_limit_deg', 0.0)))
         lim = params['limits_deg']
         self.limits = np.deg2rad([lim['yaw'], lim['pitch'], lim['roll']])
-        if feedforward_fn is None:
+        if self.kind == 'state_network':
+            self.network = network or StateNetwork.load(_data_path(params['state_network']))
+            if self.network.n != len(muscles):
+                raise ValueError(f'state network has {self.network.n} muscles, the model {len(muscles)}')
+        elif feedforward_fn is None:
             if network is None:
-                path = Path(params['network'])
-                network = MLP.load(path if path.is_absolute() else DATA_DIR / path)
+                network = MLP.load(_data_path(params['network']))
             self.network = network
             feedforward_fn = lambda ypr, qpos: network(ypr)  # noqa: E731
         self.feedforward_fn = feedforward_fn
@@ -118,12 +183,23 @@ class VoluntaryController:
             self.correction = np.clip(self.correction, -self.integral_limit, self.integral_limit)
         now = self.planned(time)
         ahead = self.planned(time + period)
+        if self.kind == 'state_network':
+            return self._state_network_commands(qpos, qvel, now - actual, ahead - actual)
         q_now, e_now = self.strains_for(now)
         _, e_ahead = self.strains_for(ahead)
         edot = (e_ahead - e_now) / period
         feedforward = np.clip(self.feedforward_fn(self.planned(time + 0.5 * period), q_now), 0.0, 1.0)
         self.posture_setpoint = q_now
         return e_now, edot, feedforward
+
+    def _state_network_commands(self, qpos, qvel, change_now, change_ahead):
+        qpos = np.asarray(qpos, dtype=float)
+        qvel = np.zeros_like(qpos) if qvel is None else np.asarray(qvel, dtype=float)
+        feedforward, strain, strain_rate = self.network(state_network_inputs(qpos, qvel, change_now, change_ahead))
+        if self.network.strain_output == 'change':
+            # the set-point is the network's change added to the strains of the measured posture
+            strain = self.muscles.strains_at(self.model, self.scratch, qpos) + strain
+        return strain, strain_rate, np.clip(feedforward, 0.0, 1.0)
 
 
 def build_voluntary_controller(controller_cfg=None, network=None):
