@@ -1,6 +1,7 @@
 """Face benchmark: tissue solve ms/frame (warm-started, per video frame), render ms/frame at 256x256 and
-640x480, solve+render frames/s (median of 3 rounds of 30 frames), node count, for the full head and for
-the face mask alone in the same run.  Prints one JSON object (--json) on one core."""
+640x480, solve+render frames/s (median of 3 rounds of 30 frames; by wall clock and by the process's CPU
+time), node count, for the full head and for the face mask alone in the same run.  Prints one JSON object
+(--json); run it on one core (`taskset -c 0`)."""
 import argparse
 import json
 import os
@@ -53,16 +54,21 @@ def main():
             result[f'render_ms_{w}x{h}{suffix}_median'] = round(1e3 * float(np.median(times)), 2)
     # solve + render, alternating the two variants in rounds so that load on a shared machine hits both alike
     renderers = {suffix: FaceRenderer(256, 256, model=model, head_config=head) for suffix, head in variants.items()}
+    # also by this process's CPU time (GL's llvmpipe threads included): on a machine shared with other
+    # work, what one core of its own would give
     rates = {suffix: [] for suffix in variants}
+    cpu_rates = {suffix: [] for suffix in variants}
     for _ in range(3):
         for suffix, renderer in renderers.items():
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             for a in trajectory[:30]:
                 model.step(a)
                 renderer.render()
             rates[suffix].append(30 / (time.perf_counter() - t0))
-    for suffix, values in rates.items():
-        result[f'solve_render_fps_256{suffix}'] = round(float(np.median(values)), 1)
+            cpu_rates[suffix].append(30 / (time.process_time() - c0))
+    for suffix in variants:
+        result[f'solve_render_fps_256{suffix}'] = round(float(np.median(rates[suffix])), 1)
+        result[f'solve_render_fps_256{suffix}_cpu_time'] = round(float(np.median(cpu_rates[suffix])), 1)
     result['full_head_over_face_only_fps'] = round(result['solve_render_fps_256'] / result['solve_render_fps_256_face_only'], 3)
     print(json.dumps(result))
 

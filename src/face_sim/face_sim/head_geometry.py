@@ -107,10 +107,11 @@ def _hair_albedo(points, hair, skin, hair_cfg):
     return skin * (1.0 - hair[:, None]) + (colour * strands[:, None]) * hair[:, None]
 
 
-def build_shell(face_vertices, face_triangles, face_normals, loop_start, seam_albedo, skin, cfg, hair_cfg):
-    """The cranium shell from the face's outer boundary loop to the back of the head.  `seam_albedo` (per
-    loop vertex) is the face texture's colour at the loop, into which the shell's skin blends."""
-    loop = outer_boundary_loop(face_triangles, loop_start)
+def build_shell(face_vertices, face_triangles, face_normals, loop_start, seam_albedo, skin, cfg, hair_cfg, loop=None):
+    """The cranium shell from the face's outer boundary loop (through `loop_start`; or `loop` itself) to the
+    back of the head.  `seam_albedo` (per loop vertex) is the face texture's colour at the loop, into which
+    the shell's skin blends."""
+    loop = outer_boundary_loop(face_triangles, loop_start) if loop is None else np.asarray(loop)
     n_face, columns, rings = len(face_vertices), len(loop), int(cfg['rings'])
     centre = np.asarray(cfg['centre'], float)
     seam = face_vertices[loop]

@@ -105,8 +105,9 @@ class HeadScene:
         loop_start = 10                                    # forehead top, on the face oval
         from .head_geometry import outer_boundary_loop
         loop = outer_boundary_loop(surface.triangles, loop_start)
-        shell = build_shell(rest, surface.triangles, surface.normals, loop_start,
-                            _seam_albedo(texture_image, surface.uv[loop]), skin, cfg['shell'], cfg['hair'])
+        self._loop_albedo = _seam_albedo(texture_image, surface.uv[loop])
+        shell = build_shell(rest, surface.triangles, surface.normals, loop_start, self._loop_albedo, skin,
+                            cfg['shell'], cfg['hair'], loop=loop)
         self.shell = shell
         self.loop = shell.loop
         n_loop, n_shell = len(self.loop), len(shell.vertices)
@@ -145,7 +146,6 @@ class HeadScene:
         self._shell_rest = shell.vertices
         self._loop_rest = rest[self.loop].copy()
         self._seam_albedo = shell.albedo                    # rows: shell's own vertices
-        self._loop_albedo = _seam_albedo(texture_image, surface.uv[self.loop])
         # neck, skinned
         self.neck = build_neck(self.kinematics, cfg['neck'], skin, cfg['hair'], float(cfg['shell']['centre'][2]))
         self._neck_incidence = _incidence(self.neck.triangles, len(self.neck.vertices))
