@@ -1,9 +1,13 @@
-"""Perception benchmark: AU extraction ms/frame at 640x480 (VIDEO mode, one thread) and agreement
-with OpenFace 2.x on the reference inputs (per-AU Pearson r and MAE, 0-5 scale).
+"""Perception benchmark: AU extraction ms/frame at 640x480 (VIDEO mode, one thread), and agreement with
+OpenFace 2.x (per-AU Pearson r and MAE, 0-5 scale):
 
-Agreement is reported twice: with the shipped mapping (fitted on these same inputs, so in-sample)
-and leave-one-input-out (refit without each input, scored on it), the honest figure.
-Usage: python benchmarks/perception.py [--json] [--frames N]
+- people: leave one subject out. Each subject's frames are read by a mapping fitted without that
+  subject, of the form (per AU) the shipped mapping chose. The form was chosen on the same folds, so
+  this figure carries that one choice's optimism (the candidates are 5 per AU); `--nested` also
+  chooses the form inside each fold, without the held-out subject (slow).
+- our renders: the shipped renders mapping on a second set of renders it was not fitted on
+  (data/openface/renders_test, another sampler seed), read by OpenFace and by ours.
+Usage: python benchmarks/perception.py [--json] [--frames N] [--nested]
 """
 import argparse
 import json
@@ -33,43 +37,81 @@ def speed(frames):
             'ms_per_frame_p90': round(float(np.percentile(times, 90)), 2)}
 
 
-def agreement_tables():
+def table_of(predictions, samples):
+    from face_perception.action_units import AU_NAMES
+    from face_perception.au_fitting import pearson
+    table = {}
+    for au in AU_NAMES:
+        ours = np.array([p[au] for p in predictions])
+        theirs = np.array([s['openface'][f'{au}_r'] for s in samples])
+        table[au] = {'r': round(pearson(ours, theirs), 3), 'mae': round(float(np.abs(ours - theirs).mean()), 3)}
+    return table
+
+
+def summary_of(table):
+    rs = np.array([v['r'] for v in table.values()], float)
+    return {'mean_r': round(float(np.nanmean(rs)), 3), 'median_r': round(float(np.nanmedian(rs)), 3),
+            'min_r': round(float(np.nanmin(rs)), 3), 'aus_below_0.3': int(np.sum(~(rs >= 0.3))),
+            'mean_mae': round(float(np.mean([v['mae'] for v in table.values()])), 3)}
+
+
+def people_agreement(nested):
+    from face_perception import au_fitting, calibrate
+    from face_perception.action_units import AU_NAMES, AUMapping
+    from neuroface.paths import config_dir, load_config
+    samples = calibrate.collect(calibrate.REFERENCE_DIR)
+    candidates = yaml.safe_load((config_dir() / 'perception' / 'au_candidates.yaml').read_text())
+    shipped = load_config('perception/au_mapping.yaml')
+    folds = au_fitting.folds_by_subject(samples)
+    predictions = [None] * len(samples)
+    for fold in np.unique(folds):
+        train = [s for s, f in zip(samples, folds) if f != fold]
+        if nested:
+            mapping = calibrate.calibrate(train, [], candidates, domains=('people',))['people'][0]
+        else:
+            mapping = {'aus': {}}
+            for au in AU_NAMES:
+                form = shipped['cross_validation'][au]
+                mapping['aus'][au] = (calibrate.fit(train, {au: candidates[au]})[au] if form['form'] == 'candidates'
+                                      else au_fitting.fit_ridge(train, au, form['strength']))
+        reader = AUMapping(mapping)
+        for i in np.flatnonzero(folds == fold):
+            predictions[i] = reader(samples[i]['features'])
+    subjects = sorted({s.get('subject', s['input']) for s in samples})
+    return {'frames': len(samples), 'subjects': len(subjects), 'inputs': len({s['input'] for s in samples}),
+            'held_out': 'one subject at a time' + (', form chosen inside each fold' if nested else ''),
+            'per_au': table_of(predictions, samples)}
+
+
+def render_agreement():
     from face_perception import calibrate
     from face_perception.action_units import AUMapping
-    from neuroface.paths import config_dir
-    samples = calibrate.collect(calibrate.REFERENCE_DIR)
-    shipped = yaml.safe_load((config_dir() / 'perception' / 'au_mapping.yaml').read_text())
-    candidates = yaml.safe_load((config_dir() / 'perception' / 'au_candidates.yaml').read_text())
-    in_sample = calibrate.agreement(samples, shipped)
-    predictions = [None] * len(samples)
-    for held_out in sorted({s['input'] for s in samples}):
-        train = [s for s in samples if s['input'] != held_out]
-        mapping = AUMapping({'aus': calibrate.fit(train, candidates)})
-        for i, s in enumerate(samples):
-            if s['input'] == held_out:
-                predictions[i] = mapping(s['features'])
-    return len(samples), in_sample, calibrate.agreement_of(predictions, samples)
+    samples = calibrate.collect_renders(calibrate.RENDER_READINGS_DIR.with_name('renders_test'))
+    reader = AUMapping.for_domain('renders')
+    return {'renders': len(samples), 'renders_mapping': table_of([reader(s['features']) for s in samples], samples)}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--json', action='store_true', help='print one JSON object (default: also a table)')
+    parser.add_argument('--json', action='store_true', help='print one JSON object (default: also tables)')
     parser.add_argument('--frames', type=int, default=200)
+    parser.add_argument('--nested', action='store_true', help='choose each fold\'s forms inside it (slow)')
     args = parser.parse_args()
     cv2.setNumThreads(1)
     result = {'extraction_640x480_video_mode': speed(args.frames)}
-    frames, in_sample, cross = agreement_tables()
-    result['openface_agreement'] = {'frames': frames, 'inputs': '8 stills + 2 videos (py-feat, scikit-image)',
-                                    'in_sample': in_sample, 'leave_one_input_out': cross}
-    for name, table in (('in_sample', in_sample), ('leave_one_input_out', cross)):
-        rs = [v['pearson_r'] for v in table.values() if not np.isnan(v['pearson_r'])]
-        result['openface_agreement'][f'{name}_mean_r'] = round(float(np.mean(rs)), 3)
-        result['openface_agreement'][f'{name}_mean_mae'] = round(float(np.mean([v['mae'] for v in table.values()])), 3)
+    people = people_agreement(args.nested)
+    people['summary'] = summary_of(people['per_au'])
+    renders = render_agreement()
+    renders['summary'] = summary_of(renders['renders_mapping'])
+    result['openface_agreement'] = {'people_leave_one_subject_out': people, 'our_renders': renders}
     if not args.json:
-        print(f"{'AU':5s} {'r (in)':>7s} {'MAE (in)':>8s} {'r (LOO)':>8s} {'MAE (LOO)':>9s}")
-        for au in in_sample:
-            print(f"{au:5s} {in_sample[au]['pearson_r']:7.3f} {in_sample[au]['mae']:8.3f} "
-                  f"{cross[au]['pearson_r']:8.3f} {cross[au]['mae']:9.3f}")
+        print(f"people: {people['frames']} frames, {people['subjects']} subjects, {people['held_out']}; "
+              f"renders: {renders['renders']} held-out renders")
+        print(f"{'AU':5s} {'r people':>9s} {'MAE':>6s} {'r renders':>10s} {'MAE':>6s}")
+        for au, row in people['per_au'].items():
+            theirs = renders['renders_mapping'][au]
+            print(f"{au:5s} {row['r']:9.3f} {row['mae']:6.3f} {theirs['r']:10.3f} {theirs['mae']:6.3f}")
+        print('people', people['summary'], '\nrenders', renders['summary'])
     print(json.dumps(result))
 
 

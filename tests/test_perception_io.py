@@ -58,17 +58,20 @@ def test_extract_cli_writes_openface_csv(tmp_path, asset):
     assert rows[0]['AU12_r'] > 1.0 and rows[1]['AU12_r'] == 0.0
 
 
-def test_extract_cli_reads_the_chin_against_a_neutral_photo(tmp_path, asset):
-    """--neutral: the chin (AU17) is read against the given neutral face; a bad photo is refused by name."""
-    def au17(*extra):
+def test_extract_cli_reads_against_a_neutral_photo(tmp_path, asset):
+    """--neutral: the features relative to the neutral face are read against the given photo (the AUs that
+    weigh them change); a bad photo is refused by name."""
+    def aus(*extra):
         out = tmp_path / 'aus.csv'
         result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', asset('happy.jpg'), '-o', str(out),
                                  *extra], capture_output=True, text=True)
         assert result.returncode == 0, result.stderr
-        return read_openface_csv(out)[0]['AU17_r']
-    # single_face.jpg's neutral chin sits 0.1 inter-ocular distances lower than happy.jpg's: relative to
-    # it, happy.jpg's chin reads as raised
-    assert au17('--neutral', asset('single_face.jpg')) > au17() + 0.2
+        row = read_openface_csv(out)[0]
+        return np.array([row[f'{au}_r'] for au in AU_NAMES])
+    alone, against_itself, against_other = aus(), aus('--neutral', asset('happy.jpg')), aus('--neutral', asset('single_face.jpg'))
+    # read against another person's neutral, the relative features are that person's differences
+    assert np.abs(against_other - alone).max() > 0.05
+    assert np.abs(against_other - against_itself).max() > 0.05
     bad = tmp_path / 'blank.png'
     bad.write_text('no pixels here')
     result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', asset('happy.jpg'), '-o',

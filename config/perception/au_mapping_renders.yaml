@@ -9,102 +9,119 @@ cross_validation:
     r: 0.851
     mae: 0.298
     r_candidates: 0.235
+    refused: []
   AU02:
     form: ridge
     strength: 0.003
     r: 0.941
     mae: 0.254
     r_candidates: 0.801
+    refused: []
   AU04:
     form: ridge
     strength: 0.003
     r: 0.901
     mae: 0.212
     r_candidates: 0.248
+    refused: []
   AU05:
     form: ridge
     strength: 0.003
     r: 0.932
     mae: 0.346
     r_candidates: 0.887
+    refused: []
   AU06:
     form: ridge
     strength: 0.03
     r: 0.192
     mae: 0.004
     r_candidates: 0.159
+    refused: []
   AU07:
     form: ridge
     strength: 0.003
     r: 0.743
     mae: 0.125
     r_candidates: 0.614
+    refused: []
   AU09:
     form: ridge
     strength: 0.003
     r: 0.202
     mae: 0.004
     r_candidates: 0.122
+    refused: []
   AU10:
     form: ridge
     strength: 0.003
     r: 0.328
     mae: 0.026
     r_candidates: 0.145
+    refused: []
   AU12:
     form: ridge
     strength: 0.003
     r: 0.733
     mae: 0.041
     r_candidates: 0.454
+    refused: []
   AU14:
     form: ridge
     strength: 0.003
     r: 0.534
     mae: 0.035
     r_candidates: 0.023
+    refused: []
   AU15:
     form: ridge
     strength: 0.003
     r: 0.57
     mae: 0.075
     r_candidates: 0.033
+    refused: []
   AU17:
     form: ridge
     strength: 0.003
     r: 0.376
     mae: 0.041
     r_candidates: 0.223
+    refused: []
   AU20:
     form: ridge
     strength: 0.003
     r: 0.903
     mae: 0.237
     r_candidates: 0.151
+    refused: []
   AU23:
     form: ridge
     strength: 0.003
     r: 0.62
     mae: 0.048
     r_candidates: -0.051
+    refused: []
   AU25:
     form: ridge
     strength: 0.003
     r: 0.474
     mae: 0.293
     r_candidates: 0.094
+    refused: []
   AU26:
     form: ridge
     strength: 0.003
     r: 0.494
     mae: 0.293
     r_candidates: -0.087
+    refused: []
   AU45:
     form: ridge
     strength: 0.003
     r: 0.816
     mae: 0.119
     r_candidates: -0.402
+    refused: []
 aus:
   AU01:
     offset: -1.00641

@@ -6,6 +6,8 @@ renders the way a real-face reader does (face_perception.calibrate, which reads 
 
 OpenFace is a measuring instrument built outside the project (../shared/tools/build-openface.sh); only
 its numbers are kept: `features.csv` (sample, activations, our features) and `openface.csv` (its rows).
+`face_checks.csv` holds our features of the renders the face tests read (neutral, presets, each AU's
+muscles), so that the people mapping's fit can keep reading our face's muscles (calibrate).
 
     python -m face_controller.render_readings --openface PATH/FeatureExtraction --count 600 -o DIR
 """
@@ -18,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 FEATURES_FILE, OPENFACE_FILE, META_FILE = 'features.csv', 'openface.csv', 'metadata.json'
+FACE_CHECKS_FILE = 'face_checks.csv'
 
 
 def render_samples(count, seed, size, settle_iterations, folder, progress=True):
@@ -42,6 +45,33 @@ def render_samples(count, seed, size, settle_iterations, folder, progress=True):
                    'features': dict(result.features) if result.success else None}
     pipeline.close()
     return rows, list(pipeline.actuator_names)
+
+
+def write_face_checks(out, size=256):
+    """Our features of the renders the face tests read (config/perception/face_checks.yaml): the neutral,
+    each preset at 1 and each AU's own muscles at .25 and 1, as the mean over pixel-shifted copies."""
+    from face_controller.face_pipeline import FacePipeline
+    from face_sim.expressions import BASIC_EXPRESSIONS, expression_activation
+    from face_sim.muscles import activation_from_dict, load_muscle_config, neutral_activation
+    items = [('neutral', '', 0.0, neutral_activation())]
+    items += [(f'preset:{e}', '', 1.0, expression_activation(e, 1.0)) for e in BASIC_EXPRESSIONS]
+    for au, muscles in load_muscle_config()['au_muscles'].items():
+        items += [('muscles', au, level, activation_from_dict({m: level for m in muscles})) for level in (0.25, 1.0)]
+    pipeline = FacePipeline(size, size)
+    rows = []
+    for item, au, level, activation in items:
+        pipeline.model.reset()
+        found = [r.features for r in pipeline.extractor.extract_shifted(pipeline.render(activation))]
+        if not found:
+            raise RuntimeError(f'face check render {item} {au} {level}: no face detected')
+        rows.append((item, au, level, {n: float(np.mean([f[n] for f in found])) for n in found[0]}))
+    pipeline.close()
+    names = sorted(rows[0][3])
+    with open(Path(out) / FACE_CHECKS_FILE, 'w', newline='') as f:
+        writer = csv.writer(f)
+        writer.writerow(['item', 'au', 'level', *names])
+        for item, au, level, features in rows:
+            writer.writerow([item, au, level, *(f'{features[n]:.6f}' for n in names)])
 
 
 def make(out, openface, count=600, seed=1000, size=256, settle_iterations=None, progress=True):
@@ -82,18 +112,27 @@ def make(out, openface, count=600, seed=1000, size=256, settle_iterations=None, 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--openface', required=True, help='path of OpenFace 2.x FeatureExtraction')
+    parser.add_argument('--openface', help='path of OpenFace 2.x FeatureExtraction (needed unless --face-checks-only)')
     parser.add_argument('-o', '--out', required=True, type=Path, help='folder for features.csv / openface.csv')
     parser.add_argument('--count', type=int, default=600)
     parser.add_argument('--seed', type=int, default=1000, help='sampler seed (the data set uses 0)')
     parser.add_argument('--size', type=int, default=256, help='render size, px (the data set uses 256)')
+    parser.add_argument('--face-checks-only', action='store_true',
+                        help=f'only (re)write {FACE_CHECKS_FILE}, the renders the face tests read')
     args = parser.parse_args()
+    if args.face_checks_only:
+        args.out.mkdir(parents=True, exist_ok=True)
+        write_face_checks(args.out, args.size)
+        return
+    if not args.openface:
+        parser.error('--openface PATH is needed (or --face-checks-only)')
     if args.count < 1:
         parser.error(f'--count must be >= 1, got {args.count}')
     try:
         out = make(args.out, args.openface, args.count, args.seed, args.size)
     except ValueError as error:
         raise SystemExit(f'render_readings: {error}') from None
+    write_face_checks(out, args.size)
     print(json.loads((out / META_FILE).read_text()))
 
 

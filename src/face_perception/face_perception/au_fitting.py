@@ -5,7 +5,8 @@ Both forms are linear in the extractor's features (the AUMapping config format, 
 - 'candidates': the AU's few named features, with the signs and floors of au_candidates.yaml
   (bounded least squares, face_perception.calibrate.fit);
 - 'ridge': every feature, ridge-regularized on standardized features, at a `ridge` strength.
-Each AU takes the form (and strength) whose held-out predictions correlate best with the reference.
+Each AU takes the form (and strength) whose held-out predictions correlate best with the reference
+(ridge only by a margin).
 Held out means: one subject at a time for faces of people (a person the fit has never seen), one
 fold of samples at a time for renders of our own face (there is one face, so folds of its samples).
 
@@ -18,6 +19,7 @@ import numpy as np
 from face_perception.action_units import AU_NAMES
 
 RIDGE_STRENGTHS = (0.003, 0.03, 0.3, 3.0)
+RIDGE_MARGIN = 0.1          # held-out r ridge must gain over the candidates to be taken
 
 
 def input_weights(samples):
@@ -80,23 +82,42 @@ def held_out_predictions(samples, folds, fit_one, extra=()):
     return out
 
 
-def choose_mapping(samples, folds, fit_candidates, strengths=RIDGE_STRENGTHS):
-    """(mapping config {'aus': ...}, report {au: {form, strength, r, mae, r_candidates}}), each AU's form chosen
-    by held-out r over `folds`. `fit_candidates(train, au)` returns the candidates form's entry for `au`."""
+def choose_mapping(samples, folds, fit_candidates, strengths=RIDGE_STRENGTHS, admissible=None, previous=None,
+                   ridge_margin=RIDGE_MARGIN):
+    """(mapping config {'aus': ...}, report {au: {form, strength, r, mae, r_candidates, refused}}), each AU's form
+    chosen by held-out r over `folds`. `fit_candidates(train, au)` returns the candidates form's entry for
+    `au`. Ridge, the more complex form, is taken only if its r beats the candidates' by `ridge_margin`.
+    `admissible(au, entry)`, if given, says whether a form fitted on every sample may be used; where none
+    may, the AU keeps its entry in `previous` (the mapping being refitted), so a refit never loses a
+    reading the old weights had."""
     targets = {au: np.array([s['openface'][f'{au}_r'] for s in samples]) for au in AU_NAMES}
     aus, report = {}, {}
     for au in AU_NAMES:
         options = [('candidates', None, lambda train, au=au: fit_candidates(train, au))]
         options += [('ridge', k, lambda train, au=au, k=k: fit_ridge(train, au, k)) for k in strengths]
-        scored = []
+        scored, refused = [], []
+        r_candidates = float('nan')
         for form, strength, fit_one in options:
+            entry = fit_one(samples)
             held = held_out_predictions(samples, folds, fit_one)
             r = pearson(held, targets[au])
-            scored.append((-1.0 if np.isnan(r) else r, form, strength, fit_one, held, r))
-        best = max(scored, key=lambda item: item[0])
-        _, form, strength, fit_one, held, r = best
-        aus[au] = fit_one(samples)
+            if form == 'candidates':
+                r_candidates = r
+            if admissible is not None and not admissible(au, entry):
+                refused.append(form if strength is None else f'{form} {strength}')
+                continue
+            bar = (-1.0 if np.isnan(r) else r) - (ridge_margin if form == 'ridge' else 0.0)
+            scored.append((bar, form, strength, entry, held, r))
+        if scored:
+            _, form, strength, entry, held, r = max(scored, key=lambda item: item[0])
+        elif previous is not None:
+            form, strength, entry = 'previous', None, previous['aus'][au]
+            held = predict(entry, samples)          # not held out: it was fitted on part of these samples
+            r = pearson(held, targets[au])
+        else:
+            raise ValueError(f'{au}: no form of the mapping is admissible and there is no previous one to keep')
+        aus[au] = entry
         report[au] = {'form': form, 'strength': strength, 'r': round(r, 3),
                       'mae': round(float(np.abs(held - targets[au]).mean()), 3),
-                      'r_candidates': round(scored[0][5], 3)}
+                      'r_candidates': round(r_candidates, 3), 'refused': refused}
     return {'aus': aus}, report

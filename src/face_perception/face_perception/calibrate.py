@@ -166,19 +166,64 @@ def collect_renders(folder=RENDER_READINGS_DIR):
             for a, b in zip(ours, theirs) if a['success'] == '1' and b['success'] == '1']
 
 
-def calibrate(people, renders, candidates, domains=('people', 'renders')):
+def collect_face_checks(folder=RENDER_READINGS_DIR):
+    """{(item, au, level): features} of the renders the face tests read (render_readings.write_face_checks)."""
+    import csv
+    path = Path(folder) / 'face_checks.csv'
+    if not path.is_file():
+        raise FileNotFoundError(f'{path}: no face checks (python -m face_controller.render_readings --face-checks-only)')
+    with open(path) as f:
+        return {(row.pop('item'), row.pop('au'), float(row.pop('level'))): {k: float(v) for k, v in row.items()}
+                for row in csv.DictReader(f)}
+
+
+def reads_our_face(au, entry, checks, config=None):
+    """Whether mapping entry `entry` for `au` reads our face's own muscles and presets as rising
+    (config/perception/face_checks.yaml, with its fit margin)."""
+    from face_perception.au_fitting import predict
+    config = config or yaml.safe_load((config_dir() / 'perception' / 'face_checks.yaml').read_text())
+    need = float(config['min_rise']) + float(config['fit_margin'])
+
+    def read(key):
+        return float(predict(entry, [{'features': checks[key]}])[0])
+
+    neutral = read(('neutral', '', 0.0))
+    if ('muscles', au, 1.0) in checks:
+        full, quarter = read(('muscles', au, 1.0)) - neutral, read(('muscles', au, 0.25)) - neutral
+        if not (full > need and full > quarter):
+            return False
+    return all(read((f'preset:{expression}', '', 1.0)) - neutral > need
+               for expression, aus in config['signatures'].items() if au in aus)
+
+
+def calibrate(people, renders, candidates, domains=('people', 'renders'), face_checks=None):
     """{domain: (mapping, report)} for `domains`: each AU's form chosen by held-out r, leaving one subject
-    out for people and one fold of samples out for our renders (face_perception.au_fitting)."""
+    out for people and one fold of samples out for our renders (face_perception.au_fitting). With
+    `face_checks` (collect_face_checks), a ridge form of the people mapping must also read our face's own
+    muscles and presets rising (reads_our_face)."""
     from face_perception import au_fitting
 
     def fit_candidates(train, au):
         return fit(train, {au: candidates[au]})[au]
 
+    admissible = None
+    if face_checks is not None:
+        face_config = yaml.safe_load((config_dir() / 'perception' / 'face_checks.yaml').read_text())
+
+        def admissible(au, entry):
+            return reads_our_face(au, entry, face_checks, face_config)
+
     fitted = {}
     if 'people' in domains:
-        fitted['people'] = au_fitting.choose_mapping(people, au_fitting.folds_by_subject(people), fit_candidates)
+        from face_perception.action_units import MAPPING_FILES
+        shipped = config_dir() / MAPPING_FILES['people']
+        previous = yaml.safe_load(shipped.read_text()) if shipped.is_file() else None
+        fitted['people'] = au_fitting.choose_mapping(people, au_fitting.folds_by_subject(people), fit_candidates,
+                                                     admissible=admissible, previous=previous)
     if 'renders' in domains:
-        fitted['renders'] = au_fitting.choose_mapping(renders, au_fitting.folds_by_sample(renders), fit_candidates)
+        # thousands of renders of one face: the richer form needs no margin to be trusted there
+        fitted['renders'] = au_fitting.choose_mapping(renders, au_fitting.folds_by_sample(renders), fit_candidates,
+                                                      ridge_margin=0.0)
     return fitted
 
 
@@ -202,9 +247,10 @@ def main():
     people = collect(args.reference)
     try:
         renders = collect_renders(args.renders)
+        checks = collect_face_checks(args.renders)
     except (FileNotFoundError, ValueError) as error:
         raise SystemExit(f'calibrate: {error}') from None
-    fitted = calibrate(people, renders, candidates)
+    fitted = calibrate(people, renders, candidates, face_checks=checks)
     subjects = len({s['subject'] for s in people})
     texts = {
         'people': _mapping_text(*fitted['people'], f'{len(people)} frames of {subjects} subjects '

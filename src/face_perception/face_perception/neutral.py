@@ -5,8 +5,6 @@ lower lip to chin distance is the example (AU17). OpenFace's dynamic models hand
 subtracting each person's neutral; here each such feature gets a '<name>_rel' twin, the feature
 minus the subject's neutral value, which the AU mapping may weigh like any other feature.
 """
-from collections import deque
-
 import numpy as np
 
 from neuroface.paths import load_config
@@ -27,7 +25,9 @@ class NeutralBaseline:
             raise ValueError(f'perception/neutral.yaml: window_frames must be >= 1, got {window}')
         self.fixed = None
         self.running = running
-        self.history = {name: deque(maxlen=window) for name in self.names}
+        # the last `window` frames' values, one row per frame (a ring), read by one percentile call a frame
+        self.history = np.zeros((window, len(self.names)))
+        self.seen = 0
         if neutral is not None:
             self.set(neutral)
 
@@ -44,18 +44,18 @@ class NeutralBaseline:
 
     def add_relative(self, features):
         """Add '<name>_rel' to `features` (in place) and return it."""
-        if self.fixed is None and self.running:
-            for name in self.names:
-                if np.isfinite(features[name]):
-                    self.history[name].append(features[name])
-        for name in self.names:
-            base = self._neutral_value(name)
-            features[name + '_rel'] = 0.0 if base is None else float(features[name] - base)
+        values = np.array([features[name] for name in self.names], dtype=float)
+        if self.fixed is None and self.running and np.all(np.isfinite(values)):
+            self.history[self.seen % len(self.history)] = values
+            self.seen += 1
+        base = self._neutral_values()
+        for k, name in enumerate(self.names):
+            features[name + '_rel'] = 0.0 if base is None else float(values[k] - base[k])
         return features
 
-    def _neutral_value(self, name):
+    def _neutral_values(self):
         if self.fixed is not None:
-            return self.fixed[name]
-        if self.running and self.history[name]:
-            return float(np.percentile(self.history[name], self.percentile))
+            return [self.fixed[name] for name in self.names]
+        if self.running and self.seen:
+            return np.percentile(self.history[:min(self.seen, len(self.history))], self.percentile, axis=0)
         return None
