@@ -82,6 +82,26 @@ def plot_step(name, res, path):
     plt.close(fig)
 
 
+def stream_tracking(cfg, seconds=4.0, fps=30.0):
+    """A head target every 1/30 s, as a video gives (yaw 25 deg at .4 Hz, pitch 12 at .55 Hz, roll 10 at .3 Hz):
+    the angle between the head and its latest target, median and 90th percentile over the last 3 s (deg)."""
+    import numpy as np
+    from neck_controller.simulation import NeckSimulation
+    sim = NeckSimulation(controller_cfg=cfg)
+    sim.set_target(0.0, 0.0, 0.0)
+    sim.run_for(0.3)
+    errors = []
+    for k in range(int(seconds * fps)):
+        t = k / fps
+        sim.set_target(25.0 * np.sin(2 * np.pi * 0.4 * t), 12.0 * np.sin(2 * np.pi * 0.55 * t + 1.0),
+                       10.0 * np.sin(2 * np.pi * 0.3 * t + 2.0))
+        sim.run_for(1.0 / fps)
+        if t >= 1.0:
+            errors.append(sim.head_error_deg())
+    return {'median_error_deg': round(float(np.median(errors)), 3),
+            'p90_error_deg': round(float(np.percentile(errors, 90)), 3)}
+
+
 def controller_figures(kind, plots_dir):
     from neck_controller.evaluation import gravity_hold, push_response, step_response
     from neck_controller.simulation import NeckSimulation
@@ -99,7 +119,9 @@ def controller_figures(kind, plots_dir):
                           'finite': res['finite']}
     hold = gravity_hold(sim=NeckSimulation(controller_cfg=cfg))
     push = push_response(sim=NeckSimulation(controller_cfg=cfg))
+    stream = stream_tracking(cfg)
     return {
+        'target_stream_30fps': stream,
         'tracking': tracking,
         'worst': {
             'steady_state_error_deg': max(v['steady_state_error_deg'] for v in tracking.values()),
@@ -143,6 +165,9 @@ def main(argv=None):
         'push_max_deviation_deg': {k: v['push']['max_deviation_deg'] for k, v in figures.items()},
         'push_recovery_time_s': {k: v['push']['recovery_time_s'] for k, v in figures.items()},
         'gravity_hold_max_error_deg': {k: v['gravity_hold_max_error_deg'] for k, v in figures.items()},
+        'target_stream_30fps_median_error_deg': {k: v['target_stream_30fps']['median_error_deg']
+                                                 for k, v in figures.items()},
+        'target_stream_30fps_p90_error_deg': {k: v['target_stream_30fps']['p90_error_deg'] for k, v in figures.items()},
         'real_time_factor_with_voluntary_25hz': {k: v['real_time_factor_with_voluntary_25hz'] for k, v in figures.items()},
     }
     out = {

@@ -174,3 +174,26 @@ def test_state_network_training_is_reproducible_from_the_seed():
     w2, _, _ = fit_state_network(*first[:4], 3, [8], 4, 1e-2, 4)
     for key in w1:
         np.testing.assert_array_equal(w1[key], w2[key])
+
+
+def test_a_target_mid_move_continues_the_plan():
+    """replan from_plan: the planned orientation and rate do not jump when a new target arrives mid-move,
+    and the new plan ends at rest on the new target (from_head restarts from rest)."""
+    sim = NeckSimulation()
+    vol = sim.voluntary
+    assert vol.replan == 'from_plan'
+    sim.set_target(30.0, 0.0, 0.0)
+    sim.run_for(0.1)                        # mid-move (the plan lasts 0.1 + 0.22 * 0.52 s)
+    t = sim.time + 0.04 - (sim.time % 0.04)
+    before, rate_before, _ = vol._plan(t)
+    assert rate_before[0] > 0.5             # rad/s: moving
+    sim.set_target(10.0, 10.0, 0.0)
+    sim.run_for(0.045)                      # the next tick replans
+    start, rate_start, _ = vol._plan(vol.move_start_time)
+    np.testing.assert_allclose(start, vol.start)
+    after, rate_after, _ = vol._plan(vol.move_start_time + 1e-9)
+    assert np.allclose(rate_after, rate_start, atol=1e-6) and np.abs(rate_start).max() > 0.5
+    end, rate_end, acc_end = vol._plan(vol.move_start_time + vol.move_duration)
+    np.testing.assert_allclose(end, np.deg2rad([10.0, 10.0, 0.0]), atol=1e-12)
+    np.testing.assert_allclose(rate_end, 0.0, atol=1e-9)
+    np.testing.assert_allclose(acc_end, 0.0, atol=1e-6)

@@ -16,6 +16,9 @@ voluntary:                     # stepped at 25 Hz of simulation time
   # planned head motion toward a new target: minimum-jerk, duration = base + per_rad * angle
   move_duration_base_s: 0.10
   move_duration_per_rad_s: 0.22
+  # a new target during a move: from_head replans from the measured head at rest; from_plan continues from
+  # the plan's orientation, rate and acceleration (a quintic), so a stream of targets (a video) is one motion
+  replan: from_plan
   # slow correction of the residual head orientation error once a move has ended (1/s); it
   # offsets the orientation the network is asked for, so steady state does not rest on the net alone
   integral_gain: 3.0

@@ -3,12 +3,15 @@
 # and read back with the extractor that reads the renders; an affine map read = G commanded + c is fitted
 # and reported in summary.json (head_pose.render_pose_calibration). With `apply`, each source pose is
 # commanded as G^-1 (source - c), so that the extractor reads the neutral render as it reads the source.
-# Measured (issue 18; median |source - re-extracted| yaw / pitch / roll, deg):
-#   WolfgangLanger  apply false 1.21 / 1.72 / 0.38   apply true 0.62 / 2.08 / 0.55
-#   single_face     apply false 0.29 / 2.35 / 0.14   apply true 0.36 / 2.08 / 0.17
+# Measured (issue 18; median |source - re-extracted| yaw / pitch / roll, deg), with the neck replanning
+# from its head at rest (voluntary.replan from_head):
+#   WolfgangLanger  apply false 1.21 / 1.71 / 0.38   apply true 0.62 / 2.08 / 0.55
+#   single_face     apply false 0.31 / 2.38 / 0.14   apply true 0.36 / 2.08 / 0.17
+# and with from_plan (the default since): WolfgangLanger 0.88 / 1.51 / 0.31, single_face 0.25 / 2.01 / 0.10
+# (apply false; the neck then tracks its command to 0.25 / 0.25 / 0.14 and 0.08 / 0.19 / 0.05).
 # The pitch that remains is the extractor reading our rendered expressions (brow, lid and mouth muscles)
-# as 1-2 deg nose-up, not the neck (it tracks its command to 0.3-0.6 deg) nor the map, so it stays off:
-# compensating the reader is not transferring the pose.
+# as 1-2 deg nose-up, not the neck nor the map, so `apply` stays off: compensating the reader is not
+# transferring the pose.
 render_pose_calibration:
   measure: true
   apply: false

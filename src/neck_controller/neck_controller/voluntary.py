@@ -124,6 +124,13 @@ class VoluntaryController:
         self.duration_per_rad = float(params['move_duration_per_rad_s'])
         self.ki = float(params.get('integral_gain', 0.0))
         self.integral_limit = np.deg2rad(float(params.get('integral_limit_deg', 0.0)))
+        # a target that arrives mid-move: replan from the head (position, at rest) or from the plan (its
+        # position, velocity and acceleration, so a stream of targets gives one smooth motion)
+        self.replan = params.get('replan', 'from_head')
+        if self.replan not in ('from_head', 'from_plan'):
+            raise ValueError(f"voluntary.replan must be from_head or from_plan, got {self.replan!r}")
+        self.start_rate = np.zeros(3)
+        self.start_acceleration = np.zeros(3)
         lim = params['limits_deg']
         self.limits = np.deg2rad([lim['yaw'], lim['pitch'], lim['roll']])
         if self.kind == 'state_network':
@@ -161,8 +168,26 @@ class VoluntaryController:
 
     def planned(self, time):
         """Head orientation (euler) of the planned motion at `time`, plus the current correction."""
-        s = (time - self.move_start_time) / self.move_duration
-        return self.start + (self.target - self.start) * min_jerk(s) + self.correction
+        return self._plan(time)[0] + self.correction
+
+    def _plan(self, time):
+        """(orientation, rate, acceleration) of the plan at `time`, without the correction: minimum jerk from
+        rest, or the quintic that starts at the plan's previous rate and acceleration and ends at rest."""
+        T = self.move_duration
+        s = min(max((time - self.move_start_time) / T, 0.0), 1.0)
+        delta = self.target - self.start
+        if not (self.start_rate.any() or self.start_acceleration.any()):
+            rate = delta * (30.0 * s * s * (1.0 - s) ** 2) / T
+            acc = delta * (60.0 * s * (1.0 - s) * (1.0 - 2.0 * s)) / (T * T)
+            return self.start + delta * min_jerk(s), rate, acc
+        v, a = self.start_rate * T, self.start_acceleration * T * T
+        c3 = 10.0 * delta - 6.0 * v - 1.5 * a
+        c4 = -15.0 * delta + 8.0 * v + 1.5 * a
+        c5 = 6.0 * delta - 3.0 * v - 0.5 * a
+        position = self.start + v * s + 0.5 * a * s * s + c3 * s ** 3 + c4 * s ** 4 + c5 * s ** 5
+        rate = (v + a * s + 3.0 * c3 * s * s + 4.0 * c4 * s ** 3 + 5.0 * c5 * s ** 4) / T
+        acc = (a + 6.0 * c3 * s + 12.0 * c4 * s * s + 20.0 * c5 * s ** 3) / (T * T)
+        return position, rate, acc
 
     def strains_for(self, ypr):
         q, self._amount_guess = self.posture_map.solve(ypr, guess=self._amount_guess)
@@ -173,7 +198,12 @@ class VoluntaryController:
         actual = matrix_to_euler(skull_matrix(qpos))
         if self._new_target:
             self._new_target = False
-            self.start = actual - self.correction
+            moving = time < self.move_start_time + self.move_duration
+            if self.replan == 'from_plan' and moving:
+                self.start, self.start_rate, self.start_acceleration = self._plan(time)
+            else:
+                self.start = actual - self.correction
+                self.start_rate, self.start_acceleration = np.zeros(3), np.zeros(3)
             self.move_start_time = time
             angle = np.linalg.norm(self.target - self.start)
             self.move_duration = self.duration_base + self.duration_per_rad * angle
