@@ -83,12 +83,12 @@ def source_series(recorder, au_names):
 
 def rendered_measurements(recorder):
     """Re-extract AUs and head yaw from every rendered face (our own extractor, IMAGE mode, with the
-    mapping for renders of our face that the network's training renders were read with)."""
-    from face_perception.action_units import AUMapping
+    mapping the network's training renders were read with)."""
+    from face_controller.face_pipeline import label_mapping
     from face_perception.extractor import AUExtractor
     from neuroface.ros_messages import image_to_rgb
     measured = {}
-    with AUExtractor(running_mode='image', mapping=AUMapping.for_domain('renders')) as extractor:
+    with AUExtractor(running_mode='image', mapping=label_mapping()) as extractor:
         for key, msg in sorted(recorder.renders.items()):
             measured[key] = extractor.extract(image_to_rgb(msg))
     return measured

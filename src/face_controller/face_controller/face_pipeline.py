@@ -19,9 +19,15 @@ def rendered_neutral_features(model, renderer):
     return neutral_features(render_neutral(model, renderer), 'the rendered neutral face')
 
 
+def label_mapping():
+    """The AU mapping that labels the renders and reads them back (face_controller/generation.yaml)."""
+    from neuroface.paths import load_config
+    return AUMapping.for_domain(load_config('face_controller/generation.yaml')['label_mapping'])
+
+
 class FacePipeline:
     """One face model, one renderer (one GL context) and one IMAGE-mode extractor that reads the renders
-    against the face's own neutral render, with the mapping fitted to OpenFace on our renders."""
+    against the face's own neutral render, with the label mapping (`label_mapping`)."""
 
     def __init__(self, width=256, height=256):
         from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
@@ -30,7 +36,7 @@ class FacePipeline:
         self.actuator_names, self.muscle_names = list(ACTUATOR_NAMES), list(MUSCLE_NAMES)
         self.model = FaceModel()
         self.renderer = FaceRenderer(width, height, model=self.model)
-        self.extractor = AUExtractor(running_mode='image', mapping=AUMapping.for_domain('renders'),
+        self.extractor = AUExtractor(running_mode='image', mapping=label_mapping(),
                                      neutral=rendered_neutral_features(self.model, self.renderer))
 
     @staticmethod
