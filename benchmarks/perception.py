@@ -2,7 +2,8 @@
 OpenFace 2.x (per-AU Pearson r and MAE, 0-5 scale):
 
 - people: leave one subject out. Each subject's frames are read by a mapping fitted without that
-  subject, of the form (per AU) the shipped mapping chose. The form was chosen on the same folds, so
+  subject, of the form (per AU) the shipped mapping chose (an AU that kept earlier weights, form
+  'previous', is read with them as they are). The form was chosen on the same folds, so
   this figure carries that one choice's optimism (the candidates are 5 per AU); `--nested` also
   chooses the form inside each fold, without the held-out subject (slow).
 - our renders: the shipped renders mapping on a second set of renders it was not fitted on
@@ -72,8 +73,12 @@ def people_agreement(nested):
             mapping = {'aus': {}}
             for au in AU_NAMES:
                 form = shipped['cross_validation'][au]
-                mapping['aus'][au] = (calibrate.fit(train, {au: candidates[au]})[au] if form['form'] == 'candidates'
-                                      else au_fitting.fit_ridge(train, au, form['strength']))
+                if form['form'] == 'candidates':
+                    mapping['aus'][au] = calibrate.fit(train, {au: candidates[au]})[au]
+                elif form['form'] == 'ridge':
+                    mapping['aus'][au] = au_fitting.fit_ridge(train, au, form['strength'])
+                else:   # 'previous': weights kept from an earlier fit, not refitted (so not held out)
+                    mapping['aus'][au] = shipped['aus'][au]
         reader = AUMapping(mapping)
         for i in np.flatnonzero(folds == fold):
             predictions[i] = reader(samples[i]['features'])
