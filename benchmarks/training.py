@@ -6,6 +6,9 @@ The design card's figure is 6,000 pairs; the default N=300 gives a quick figure 
 --workers (default 1 and 2, on the embedded Ray), each into a fresh folder, and their pairs/s ratio is
 reported; with --address it runs on that Ray cluster instead. Training uses the last data set. Usage:
     python benchmarks/training.py [--json] [--count N] [--workers W [W ...]] [--address HOST:PORT] [--epochs E]
+                                  [--settle-iterations CAP [CAP ...]]
+Each run also reports the tissue iterations per sample (the data set records them); --settle-iterations
+times other caps (200: samples settled to the tissue tolerance) against generation.yaml's.
 """
 import argparse
 import json
@@ -38,6 +41,48 @@ def train_summary(stdout):
     return {k: v for k, v in summary.items() if k not in ('weights', 'plot')}
 
 
+def iteration_figures(dataset):
+    """Tissue iterations per sample of a generated data set, and how many samples stopped early."""
+    import numpy as np
+    from face_controller.dataset import load
+    iterations = load(dataset)['iterations']
+    return {'settle_iterations_median': float(np.median(iterations)),
+            'settle_iterations_p90': float(np.percentile(iterations, 90)),
+            'settle_iterations_max': int(iterations.max())}
+
+
+def capped_run(neuroface, folder, cap, count, address):
+    """Generate `count` pairs with 2 workers and at most `cap` tissue iterations per sample, from a copy of
+    config/ with that cap (NEUROFACE_CONFIG); pairs/s, iterations, and the mean |AU| change against the
+    generation.yaml data set of the same samples (2 workers)."""
+    import numpy as np
+    import yaml
+    from face_controller.dataset import load
+    from neuroface.paths import config_dir
+    config = folder / f'config_cap_{cap}'
+    shutil.copytree(config_dir(), config)
+    generation = config / 'face_controller' / 'generation.yaml'
+    settings = yaml.safe_load(generation.read_text())
+    settings['settle_iterations'] = cap
+    generation.write_text(yaml.safe_dump(settings))
+    dataset = folder / f'dataset_cap_{cap}'
+    command = [neuroface, 'generate', str(dataset), '--count', str(count), '--workers', '2']
+    if address:
+        command += ['--address', address]
+    start = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True, env={**os.environ, 'NEUROFACE_CONFIG': str(config)})
+    seconds = time.perf_counter() - start
+    if done.returncode != 0:
+        return {'settle_iterations_cap': cap, 'error': done.stderr[-1500:]}
+    figures = {'settle_iterations_cap': cap, 'pairs': count, 'wall_s': round(seconds, 1),
+               'pairs_per_s': round(count / seconds, 2), **iteration_figures(dataset)}
+    reference = folder / 'dataset_2_workers'
+    if reference.is_dir():
+        ours, theirs = load(dataset)['aus'], load(reference)['aus']
+        figures['mean_abs_au_change_vs_default'] = round(float(np.abs(ours - theirs).mean()), 4)
+    return figures
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--json', action='store_true', help='print one JSON object only')
@@ -47,6 +92,9 @@ def main():
     parser.add_argument('--address', default=None, help='generate on this Ray cluster (HOST:PORT or auto)')
     parser.add_argument('--epochs', type=int, default=None, help='override config/face_controller/network.yaml')
     parser.add_argument('--keep', default=None, help='keep the data set and weights in this folder')
+    parser.add_argument('--settle-iterations', type=int, nargs='+', default=None,
+                        help="also time these per-sample iteration caps with 2 workers (e.g. 200: settled to "
+                             "the tissue tolerance), against generation.yaml's, one run each")
     args = parser.parse_args()
 
     neuroface = str(Path(sys.executable).parent / 'neuroface')
@@ -65,7 +113,12 @@ def main():
                 return 1
             runs.append({'workers': workers, 'pairs': args.count, 'wall_s': round(seconds, 1),
                          'pairs_per_s': round(args.count / seconds, 2)})
+        for run in runs:
+            run.update(iteration_figures(folder / f"dataset_{run['workers']}_workers"))
         generate_s = runs[-1]['wall_s']
+        caps = []
+        for cap in args.settle_iterations or []:
+            caps.append(capped_run(neuroface, folder, cap, args.count, args.address))
         weights = folder / 'network' / 'expression_network.npz'
         train = [neuroface, 'train', str(dataset), '-o', str(weights)]
         if args.epochs:
@@ -80,6 +133,7 @@ def main():
             'engine': f'ray cluster {args.address}' if args.address else 'embedded local ray',
             'generate': runs,
             'generate_speedup_last_to_first': round(runs[-1]['pairs_per_s'] / runs[0]['pairs_per_s'], 2),
+            'settle_caps': caps,
             'train': {'pairs': args.count, 'epochs': args.epochs or 'config/face_controller/network.yaml',
                       'wall_s': round(train_s, 1), **train_summary(train_log)},
         }

@@ -99,6 +99,9 @@ def test_generation_resumes_without_duplicates(tmp_path, ray_loopback):
     assert meta['summary']['detected'] + meta['summary']['not_detected'] == 6
     assert after['inverted'].dtype.kind == 'i' and np.all(after['inverted'] >= 0)
     assert meta['summary']['folded'] == int((after['inverted'] > 0).sum())
+    from neuroface.paths import load_config
+    cap = max(20, int(load_config('face_controller/generation.yaml')['settle_iterations']))
+    assert np.all(after['iterations'] % 20 == 0) and np.all((after['iterations'] >= 20) & (after['iterations'] <= cap))
     with pytest.raises(ValueError, match='seed'):
         generate(folder, count=6, seed=4, workers=1, width=192, height=192, progress=False, chunk=3)
 

@@ -101,6 +101,21 @@ def test_no_inverted_elements_all_one(model):
     assert model.inverted_elements() == 0
 
 
+def test_settle_stops_at_its_tolerance_and_says_how_long_it_ran(model):
+    from face_sim.muscles import neutral_activation
+    from face_sim.expressions import expression_activation
+    model.reset()
+    model.settle(neutral_activation(), max_iterations=2000, tolerance=1e-4)
+    first = model.settle_iterations_used
+    assert 20 <= first < 2000 and first % 20 == 0          # converged before the cap
+    model.settle(neutral_activation(), max_iterations=2000, tolerance=1e-4)
+    assert model.settle_iterations_used == 20               # already at equilibrium: one round
+    model.reset()
+    model.settle(expression_activation('joy', 1.0), max_iterations=40, tolerance=1e-12)
+    assert model.settle_iterations_used == 40               # an unreachable tolerance runs to the cap
+    model.reset()
+
+
 def test_video_frames_hold_still_and_let_go(model):
     """At a constant activation in video mode the surface shown holds still, even where the shown pass
     reshapes a compressed region (the nostrils under the alar levator: 3 mm jumps from frame to frame

@@ -43,7 +43,13 @@ skull:
 solver:
   iterations_per_frame: 4      # local/global iterations per video frame, warm-started
   settle_iterations: 200       # for still images
-  settle_tolerance_cm: 2.0e-4
+  settle_tolerance_cm: 2.0e-4  # ... stop when a round of 20 moves no node more than this
+  # Anti-inversion projection in a settle: after every iteration (true), or after each round's last
+  # (false, as video frames do). Measured at 600 iterations (session 10), the largest node move over a
+  # round: every iteration never converges, a few nodes cycle (sadness .13-.44 cm, fear .31-.52, joy
+  # .02-.12); round end converges (sadness .000, fear .007 cm; 0 inverted elements). Not switched yet:
+  # every still, the render readings, the data set and the network would have to be re-made with it.
+  settle_project_every_iteration: true
   chebyshev_rho: 0.9           # spectral-radius estimate for the Chebyshev acceleration (settle: rounds of 20)
   chebyshev_rho_step: 0.5      # the same for the 4 iterations of a video frame: 0.9 there restarts a strong
                                # over-relaxation every frame, and strong activations jittered up to 0.3 cm a frame

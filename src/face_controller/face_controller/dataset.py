@@ -14,6 +14,8 @@ Format (a folder):
       success (n,) bool    a face was detected in the render
       inverted (n,) int    inverted elements of the settled face (FaceModel.inverted_elements);
                            training keeps these samples (leaving them out measured no better)
+      iterations (n,) int  tissue iterations the sample's settle ran (rounds of 20 up to generation.yaml's
+                           settle_iterations, fewer where a round moved no node more than the tolerance)
 Resuming skips complete chunks, so an interrupted run neither duplicates nor corrupts samples; it
 is refused when the settings or any of those config files differ from the ones recorded.
 """
@@ -63,19 +65,22 @@ class _Worker:
         start, stop = chunk * size, min((chunk + 1) * size, count)
         drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
                  for i in range(start, stop)}
-        results, inverted = {}, {}
+        results, inverted, iterations = {}, {}, {}
         pipeline.model.reset()  # every chunk starts from rest: a resumed chunk equals an uninterrupted one
         # solving similar activations one after another makes each warm start close to its equilibrium
         for i in sorted(drawn, key=lambda k: drawn[k][0].sum()):
             results[i] = pipeline.render_and_extract(drawn[i][0], settle_iterations=cls.settle_iterations)
             inverted[i] = pipeline.model.inverted_elements()
-        rows = {k: [] for k in ('index', 'label', 'intensity', 'activations', 'aus', 'pose', 'success', 'inverted')}
+            iterations[i] = pipeline.model.settle_iterations_used
+        rows = {k: [] for k in ('index', 'label', 'intensity', 'activations', 'aus', 'pose', 'success', 'inverted',
+                                'iterations')}
         for i in range(start, stop):
             activation, s, label = drawn[i]
             result = results[i]
             for key, value in (('index', i), ('label', label), ('intensity', s), ('activations', activation),
                                ('aus', result.au_vector()), ('pose', result.pose_euler),
-                               ('success', result.success), ('inverted', inverted[i])):
+                               ('success', result.success), ('inverted', inverted[i]),
+                               ('iterations', iterations[i])):
                 rows[key].append(value)
         return {k: np.array(v) for k, v in rows.items()}
 
@@ -156,6 +161,8 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     data = load(folder)
     summary = {'samples': int(len(data['index'])), 'detected': int(data['success'].sum()),
                'not_detected': int((~data['success']).sum()), 'folded': int((data['inverted'] > 0).sum()),
+               'settle_iterations_median': float(np.median(data['iterations'])),
+               'settle_iterations_p90': float(np.percentile(data['iterations'], 90)),
                'chunks_generated_now': len(todo), 'workers': used,
                'workers_lost': lost}
     metadata['summary'] = summary
@@ -178,4 +185,6 @@ def load(folder):
     data['success'] = data['success'].astype(bool)
     if 'inverted' not in data:  # older data sets did not count inversions
         data['inverted'] = np.zeros(len(data['index']), dtype=np.int64)
+    if 'iterations' not in data:  # ... nor the tissue iterations of each sample's settle
+        data['iterations'] = np.zeros(len(data['index']), dtype=np.int64)
     return data

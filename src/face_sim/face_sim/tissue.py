@@ -399,14 +399,23 @@ class FaceModel:
         return self.skin
 
     def settle(self, activation, max_iterations=None, tolerance=None):
-        """Iterate to equilibrium (for still images); returns epidermis N x 3."""
+        """Iterate to equilibrium (for still images): in rounds of 20 iterations until a round moves no node
+        more than `tolerance` cm, at most `max_iterations` (`settle_iterations_used` says how many ran).
+        Returns epidermis N x 3."""
         activation = self._check(activation)
         s = self.config['solver']
         max_iterations = max_iterations or s['settle_iterations']
         tolerance = tolerance or s['settle_tolerance_cm']
         self._set_skull(activation)
+        self.settle_iterations_used = 0
         for _ in range(0, max_iterations, 20):
-            if self._iterate(activation, 20) < tolerance:
+            self.settle_iterations_used += 20
+            # a round's movement, not its last iterate's: projected every iteration, a few nodes alternate
+            # by 1-4 mm between iterates (anger at 600 iterations: .4 cm) where the state a round apart
+            # moves far less (.018 cm at 240)
+            start = self.x.copy()
+            self._iterate(activation, 20, project_every=bool(s['settle_project_every_iteration']))
+            if np.abs(self.x - start).max() < tolerance:
                 break
         self._show()
         self.last_activation = activation
