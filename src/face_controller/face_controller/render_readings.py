@@ -5,7 +5,8 @@ renders the way a real-face reader does (face_perception.calibrate, which reads 
 `collect_renders`), and measure how far the two agree.
 
 OpenFace is a measuring instrument built outside the project (../shared/tools/build-openface.sh); only
-its numbers are kept: `features.csv` (sample, activations, our features) and `openface.csv` (its rows).
+its numbers are kept: `features.csv` (sample, label, our features; a sample's activations are drawn again
+from the sampler with `rng([seed, sample])`) and `openface.csv` (its rows).
 `face_checks.csv` holds our features of the renders the face tests read (neutral, presets, each AU's
 muscles), so that the people mapping's fit can keep reading our face's muscles (calibrate).
 
@@ -25,7 +26,7 @@ FACE_CHECKS_FILE = 'face_checks.csv'
 
 def render_samples(count, seed, size, settle_iterations, folder, progress=True):
     """Render `count` sampler draws into `folder` as PNGs; returns one dict per sample
-    (index, label, activations, our features or None where our extractor found no face)."""
+    (index, label, our features or None where our extractor found no face)."""
     import cv2
     from tqdm import tqdm
     from face_controller.expressions import ExpressionSampler
@@ -41,10 +42,9 @@ def render_samples(count, seed, size, settle_iterations, folder, progress=True):
         image = pipeline.render(activation, settle_iterations=settle_iterations)
         cv2.imwrite(str(Path(folder) / f'{i:05d}.png'), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
         result = pipeline.extractor.extract(image)
-        rows[i] = {'index': i, 'label': label, 'activations': activation,
-                   'features': dict(result.features) if result.success else None}
+        rows[i] = {'index': i, 'label': label, 'features': dict(result.features) if result.success else None}
     pipeline.close()
-    return rows, list(pipeline.actuator_names)
+    return rows
 
 
 def write_face_checks(out, size=256):
@@ -84,16 +84,16 @@ def make(out, openface, count=600, seed=1000, size=256, settle_iterations=None, 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix='neuroface_renders_') as folder:
-        rows, actuators = render_samples(count, seed, size, settle_iterations, folder, progress)
+        rows = render_samples(count, seed, size, settle_iterations, folder, progress)
         images = [Path(folder) / f'{i:05d}.png' for i in range(count)]
         openface_rows = read_images_with_openface(binary, images, timeout_s=60 + 2 * count)
     names = sorted(next(r['features'] for r in rows if r['features'] is not None))
     with open(out / FEATURES_FILE, 'w', newline='') as f:
         writer = csv.writer(f)
-        writer.writerow(['sample', 'label', 'success', *(f'a:{a}' for a in actuators), *names])
+        writer.writerow(['sample', 'label', 'success', *names])   # activations: re-drawn from seed and sample
         for r in rows:
             ok = r['features'] is not None
-            writer.writerow([r['index'], r['label'], int(ok), *(f'{a:.5f}' for a in r['activations']),
+            writer.writerow([r['index'], r['label'], int(ok),
                              *((f"{r['features'][n]:.6f}" for n in names) if ok else [''] * len(names))])
     columns = ['sample', 'success', 'confidence', 'pose_Rx', 'pose_Ry', 'pose_Rz'] + \
         [k for k in openface_rows[0] if k.startswith('AU') and k.endswith('_r')]
