@@ -127,8 +127,14 @@ def test_rosbag_of_rep155_output_replays_to_the_same_messages(node_processes, ro
     topics = ['/humans/faces/tracked', '/humans/faces/f0001/facs', '/humans/faces/f0001/roi',
               '/humans/faces/f0001/expression']
     extractor = node_processes.start('au_extractor')
+    def default_sigint():
+        # in the full suite the recorder came up deaf to SIGINT (it ran to --duration; alone it stops at
+        # once): a disposition or mask inherited from this process, which earlier tests load with libraries
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
     recorder = subprocess.Popen([sys.executable, '-m', 'face_perception.bag_command', 'record', str(out),
-                                 '--topics', *topics, '--duration', '40'],
+                                 '--topics', *topics, '--duration', '40'], preexec_fn=default_sigint,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
         # the recorder subscribes to f0001's topics once they exist, a few frames into the video: the
@@ -139,7 +145,7 @@ def test_rosbag_of_rep155_output_replays_to_the_same_messages(node_processes, ro
         assert replay.wait(timeout=60) == 0, node_processes.log(replay)
         time.sleep(1.0)
         os.killpg(recorder.pid, signal.SIGINT)
-        output, _ = recorder.communicate(timeout=20)
+        output, _ = recorder.communicate(timeout=45)   # at the latest --duration ends it
     finally:
         if recorder.poll() is None:
             os.killpg(recorder.pid, signal.SIGKILL)
