@@ -368,3 +368,18 @@ def build_backdrop(cfg, camera_distance, yfov_deg, aspect, target):
             a = r * cols + c
             tris += [[a, a + 1, a + cols + 1], [a, a + cols + 1, a + cols]]
     return Part(vertices, np.array(tris), albedo)
+
+
+def uv_sphere(radius, rings, segments):
+    """(points, unit normals, outward triangles) of a UV sphere with its poles on the z axis."""
+    theta = np.linspace(0, np.pi, rings + 1)
+    phi = np.linspace(0, 2 * np.pi, segments + 1)
+    t, p = np.meshgrid(theta, phi, indexing='ij')
+    unit = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
+    faces = []
+    for i in range(rings):
+        for j in range(segments):
+            a = i * (segments + 1) + j
+            b = a + segments + 1
+            faces += [[a, b, a + 1], [a + 1, b, b + 1]]
+    return unit * radius, unit, np.array(faces)

@@ -9,7 +9,8 @@ shirt and the wall stay put.
 import numpy as np
 import scipy.sparse as sp
 
-from .head_geometry import build_backdrop, build_ear, build_neck, build_shell, build_torso, cranium_radius, smoothstep
+from .head_geometry import (build_backdrop, build_ear, build_neck, build_shell, build_torso, cranium_radius, smoothstep,
+                            uv_sphere)
 from .neck_pose import NeckKinematics
 
 
@@ -39,21 +40,6 @@ def _seam_albedo(texture_image, uv):
     blurred = cv2.GaussianBlur(texture_image.astype(np.float32), (0, 0), 2.0)
     px = np.clip(np.round(uv * (size - 1)).astype(int), 0, size - 1)
     return blurred[px[:, 1], px[:, 0]] / 255.0
-
-
-def _sphere_mesh(radius, rings=10, segments=14):
-    """(points, unit normals, outward triangles) of a UV sphere."""
-    theta = np.linspace(0, np.pi, rings + 1)
-    phi = np.linspace(0, 2 * np.pi, segments + 1)
-    t, p = np.meshgrid(theta, phi, indexing='ij')
-    unit = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
-    faces = []
-    for i in range(rings):
-        for j in range(segments):
-            a = i * (segments + 1) + j
-            b = a + segments + 1
-            faces += [[a, b, a + 1], [a + 1, b, b + 1]]
-    return unit * radius, unit, np.array(faces)
 
 
 class _Dynamic:
@@ -132,7 +118,7 @@ class HeadScene:
         # so that what is seen through the eye and mouth openings (canthi, mouth corners) is the inside of
         # the head, not the wall behind it
         inside = cfg['interior']
-        _, unit, faces = _sphere_mesh(1.0, 10, 16)
+        _, unit, faces = uv_sphere(1.0, 10, 16)
         centre = np.asarray(cfg['shell']['centre'], float)
         pts = centre + unit * (float(inside['scale']) * cranium_radius(unit, cfg['shell']))[:, None]
         triangles.append(faces + offset)

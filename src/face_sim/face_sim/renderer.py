@@ -16,6 +16,8 @@ import os
 
 import numpy as np
 
+from .head_geometry import uv_sphere
+
 os.environ.setdefault('PYOPENGL_PLATFORM', 'egl')
 if not hasattr(np, 'infty'):      # numpy 2 removed np.infty, which pyrender uses for scene bounds
     np.infty = np.inf
@@ -40,21 +42,6 @@ def _as_rotation(head_rotation):
                          [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
                          [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
     raise ValueError(f'head_rotation must be a 3x3 matrix or a (w, x, y, z) quaternion, got shape {r.shape}')
-
-
-def _sphere(radius, rings=24, segments=32):
-    theta = np.linspace(0, np.pi, rings + 1)
-    phi = np.linspace(0, 2 * np.pi, segments + 1)
-    t, p = np.meshgrid(theta, phi, indexing='ij')
-    # pole along +z (the gaze direction)
-    pts = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
-    faces = []
-    for i in range(rings):
-        for j in range(segments):
-            a = i * (segments + 1) + j
-            b = a + segments + 1
-            faces += [[a, b, a + 1], [a + 1, b, b + 1]]
-    return pts * radius, pts, np.array(faces)
 
 
 def _baked_lights(lighting):
@@ -186,7 +173,7 @@ class FaceRenderer:
         # eyeballs: sclera, iris and pupil painted as vertex colours on a sphere looking along +z
         ecfg = cfg['eyes']
         r = model.eye_radius
-        pts, unit, faces = _sphere(r)
+        pts, unit, faces = uv_sphere(r, 24, 32)   # pole along +z, the gaze
         ang = np.degrees(np.arccos(np.clip(unit[:, 2], -1, 1)))
         iris_ang = np.degrees(np.arcsin(min(model.config['eyes']['iris_radius'] / r, 1)))
         pupil_ang = np.degrees(np.arcsin(min(model.config['eyes']['pupil_radius'] / r, 1)))
