@@ -98,6 +98,7 @@ def apply_muscle_forces(activation, length, length_rate, strain, strain_rate,
                 xfrc[body, 5] += rx * gy - ry * gx
 
 
+
 class HillMuscles:
     """The muscle set of one model: routing arrays, Hill parameters and per-step state."""
 
@@ -123,18 +124,19 @@ class HillMuscles:
         rest = np.zeros(n)
         path_lengths(data.site_xpos, self.site_ids, self.start, rest)
         hill = [m.hill for m in spec.muscles]
-        self.l0 = rest * np.array([h['resting_length_scale'] for h in hill])
-        self.l_m = self.l0 * np.array([h['l_m_ratio'] for h in hill])
-        self.k_max = self.f_max / (self.l0 - self.l_m)
-        self.v_m = self.l0 * np.array([h['v_m_per_l0'] for h in hill])
-        self.ks = self.f_max * np.array([h['passive_ks_per_fmax'] for h in hill])
-        self.kc = np.array([h['passive_kc'] for h in hill], dtype=float)
-        self.kd = self.f_max * np.array([h['passive_kd_per_fmax'] for h in hill])
-        self.length = np.zeros(n)
-        self.length_rate = np.zeros(n)
-        self.strain = np.zeros(n)
-        self.strain_rate = np.zeros(n)
-        self.tension = np.zeros(n)
+        # parameters and state are rows of two arrays (the named attributes are views of them), so the
+        # fused 4 kHz kernel (`sense_reflex_actuate`) takes a handful of arguments, not twenty
+        self.hill = np.zeros((7, n))
+        self.l0, self.k_max, self.l_m, self.v_m, self.ks, self.kc, self.kd = self.hill
+        self.l0[:] = rest * np.array([h['resting_length_scale'] for h in hill])
+        self.l_m[:] = self.l0 * np.array([h['l_m_ratio'] for h in hill])
+        self.k_max[:] = self.f_max / (self.l0 - self.l_m)
+        self.v_m[:] = self.l0 * np.array([h['v_m_per_l0'] for h in hill])
+        self.ks[:] = self.f_max * np.array([h['passive_ks_per_fmax'] for h in hill])
+        self.kc[:] = np.array([h['passive_kc'] for h in hill], dtype=float)
+        self.kd[:] = self.f_max * np.array([h['passive_kd_per_fmax'] for h in hill])
+        self.state = np.zeros((5, n))
+        self.length, self.length_rate, self.strain, self.strain_rate, self.tension = self.state
         self._first = True
         self._inv_dt = 1.0 / model.opt.timestep
 

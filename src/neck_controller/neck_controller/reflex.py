@@ -33,13 +33,16 @@ class ReflexController:
         self.muscle_names = list(muscle_names)
         self.strain = strain
         self.strain_rate = strain_rate
-        self.kp = np.broadcast_to(np.asarray(params['kp'], dtype=float), (n,)).copy()
-        self.kd = np.broadcast_to(np.asarray(params['kd'], dtype=float), (n,)).copy()
+        # gains and the latest command are rows of two arrays (the named attributes are views of them), as
+        # the neck simulation's fused step kernel takes them
+        self.gains = np.zeros((2, n))
+        self.kp, self.kd = self.gains
+        self.kp[:] = np.broadcast_to(np.asarray(params['kp'], dtype=float), (n,))
+        self.kd[:] = np.broadcast_to(np.asarray(params['kd'], dtype=float), (n,))
         self.extrapolate = bool(params.get('extrapolate_setpoint', True))
         self.max_lead = 0.0
-        self.feedforward = np.zeros(n)
-        self.strain_setpoint = np.zeros(n)
-        self.strain_rate_setpoint = np.zeros(n)
+        self.command = np.zeros((3, n))
+        self.feedforward, self.strain_setpoint, self.strain_rate_setpoint = self.command
         self.activation = np.zeros(n)
         self.command_time = 0.0
         self.saturated_low = 0

@@ -4,11 +4,25 @@ physics step) + voluntary controller (every 1/25 s of simulation time).
 The simulator node will own one of these; tests and the benchmark use it directly.
 """
 import numpy as np
+from numba import njit
 
 from .model import build_neck
+from .muscles import apply_muscle_forces, muscle_state
 from .posture import euler_to_matrix, matrix_to_euler, matrix_to_quat
-from .reflex import ReflexController
+from .reflex import ReflexController, reflex_activation
 from .voluntary import VoluntaryController
+
+
+@njit(cache=True)
+def sense_reflex_actuate(site_xpos, xipos, xfrc, first, inv_dt, lead, site_ids, site_body, start, hill, state,
+                         command, gains, activation):
+    """One 4 kHz step after `mj_step1`: muscle state, reflex activation, Hill tensions into `xfrc`. The
+    arrays are `HillMuscles.hill` / `.state` and `ReflexController.command` / `.gains` (one call instead of
+    three: at 4 kHz the dispatch of each numba call is a fair part of the loop)."""
+    muscle_state(site_xpos, site_ids, start, hill[0], inv_dt, first, state[0], state[1], state[2], state[3])
+    reflex_activation(command[0], state[2], state[3], command[1], command[2], gains[0], gains[1], lead, activation)
+    apply_muscle_forces(activation, state[0], state[1], state[2], state[3], hill[1], hill[2], hill[3], hill[4],
+                        hill[5], hill[6], site_xpos, site_ids, site_body, start, xipos, xfrc, state[4])
 
 
 class NeckSimulation:
@@ -56,23 +70,38 @@ class NeckSimulation:
     # ---- loop ----
     def step(self, n=1, reflex_update=None):
         """`n` physics steps. `reflex_update(time, period)` -> activations is called every step; by
-        default this simulation's reflex controller, or e.g. the simulator's composed reflex node."""
+        default this simulation's reflex controller, fused with the muscles into one kernel call."""
         mj, m, d = self._mj, self.model, self.data
         muscles, reflex, vol = self.muscles, self.reflex, self.voluntary
-        update = reflex_update or reflex.update
+        if reflex_update is None and reflex.state != 'active':
+            reflex_update = reflex.update          # an inactive reflex gives zero activation: the slow path does that
         dt = self.dt
-        for _ in range(n):
+        # MjData's arrays are fixed buffers for its lifetime: take the views once, not at every step
+        site_xpos, xipos, xfrc = d.site_xpos, d.xipos, d.xfrc_applied
+        done = 0
+        while done < n:
             if vol is not None and self.step_count % self._vol_every == 0:
                 e_set, edot_set, a_ff = vol.update(d.time, vol.period, d.qpos, d.qvel)
                 reflex.set_command(d.time, e_set, edot_set, a_ff, vol.period)
-            mj.mj_step1(m, d)
-            muscles.sense(d)
-            activation = update(d.time, dt)
-            muscles.actuate(d, activation)
-            if d.time < self._external_until:
-                d.xfrc_applied[self.skull_id] += self._external
-            mj.mj_step2(m, d)
-            self.step_count += 1
+            # steps up to the next voluntary tick (or to n)
+            chunk = min(n - done, self._vol_every - self.step_count % self._vol_every) if vol is not None else n - done
+            pushed = d.time < self._external_until
+            for _ in range(chunk):
+                mj.mj_step1(m, d)
+                if reflex_update is None:
+                    lead = min(max(d.time - reflex.command_time, 0.0), reflex.max_lead)
+                    sense_reflex_actuate(site_xpos, xipos, xfrc, muscles._first, muscles._inv_dt, lead,
+                                         muscles.site_ids, muscles.site_body, muscles.start, muscles.hill,
+                                         muscles.state, reflex.command, reflex.gains, reflex.activation)
+                    muscles._first = False
+                else:
+                    muscles.sense(d)
+                    muscles.actuate(d, reflex_update(d.time, dt))
+                if pushed and d.time < self._external_until:
+                    xfrc[self.skull_id] += self._external
+                mj.mj_step2(m, d)
+            self.step_count += chunk
+            done += chunk
 
     def run_for(self, seconds):
         self.step(int(round(seconds / self.dt)))
