@@ -41,8 +41,8 @@ nodes:
     executable: voluntary_controller
     parameters: voluntary_controller.yaml
     class: neck_controller.nodes.voluntary_controller:VoluntaryControllerNode
-  - package: face_sim
+  - package: neuroface_system   # the whole head: face_sim and neck_controller composed
     executable: simulator
     parameters: simulator.yaml          # also holds reflex_controller's parameters
-    class: face_sim.nodes.simulator:Simulator
+    class: neuroface_system.nodes.simulator:Simulator
     composes: [reflex_controller]       # stepped by the simulator's 4 kHz physics loop, in its process

@@ -25,7 +25,7 @@ def run_graph_until(ros_node, source, seen, describe, options=(), timeout=50):
     `ros_node` until `seen()` holds (an AssertionError with `describe()` if it does not within `timeout`
     s), then SIGINT the session.  Returns (exit status, output); a graph that does not stop within 20 s is
     killed with every node process it started."""
-    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', str(source), '--loop',
+    graph = subprocess.Popen([sys.executable, '-m', 'neuroface_system.cli', 'graph', '--source', str(source), '--loop',
                               *options, '--duration', '60'], start_new_session=True,
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:

@@ -239,7 +239,7 @@ def test_evaluate_reports_mse_skill_and_the_neutral_baseline(tmp_path, asset):
     folder.mkdir()
     for name in ('happy.jpg', 'surprise.jpg'):
         shutil.copy(asset(name), folder / name)
-    done = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'evaluate', str(folder), '-o', str(tmp_path / 'ev'),
+    done = subprocess.run([sys.executable, '-m', 'neuroface_system.cli', 'evaluate', str(folder), '-o', str(tmp_path / 'ev'),
                            '--json'], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-2000:]
     report = json.loads(done.stdout.strip().splitlines()[-1])

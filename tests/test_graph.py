@@ -23,7 +23,7 @@ def scenario(tmp_path_factory):
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from neuroface.assets import asset_path
-    from neuroface.commands.graph import NODES, parameters_file, source_node
+    from neuroface_system.commands.graph import NODES, parameters_file, source_node
     folder = tmp_path_factory.mktemp('graph')
     video = folder / 'input.mp4'
     frames = checks.build_input_video(video, asset_path('WolfgangLanger_Pexels.mp4'), asset_path('landscape.jpg'))

@@ -31,7 +31,7 @@ def test_graph_command_stops_on_a_signal_though_started_with_sigint_ignored(ros_
     """A shell starts background jobs (`cmd &`, nohup) with SIGINT ignored. `neuroface graph` must still stop
     on SIGINT, and on SIGTERM, and take its node processes with it."""
     import time
-    graph = subprocess.Popen([sys.executable, '-m', 'neuroface.cli', 'graph', '--source', str(asset('single_face.mp4')),
+    graph = subprocess.Popen([sys.executable, '-m', 'neuroface_system.cli', 'graph', '--source', str(asset('single_face.mp4')),
                               '--loop', '--duration', '120'], start_new_session=True,
                              preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN),
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -56,7 +56,7 @@ def test_graph_source_takes_what_video_source_takes(tmp_path, asset):
     """--source: a video, an image folder or one image, as video_source; a clear error otherwise
     (it refused a folder: 'no such video file')."""
     import shutil
-    from neuroface.commands.graph import source_node
+    from neuroface_system.commands.graph import source_node
     folder = tmp_path / 'stills'
     folder.mkdir()
     shutil.copy(asset('happy.jpg'), folder / 'a.jpg')
@@ -91,7 +91,7 @@ def test_graph_command_replays_a_bag(ros_node, tmp_path, asset, mode):
     """`--source bag:DIR` in both modes: composed in one process, bag_replay plays from its timer like any
     node (it once played only from its own main loop, so composed it published nothing)."""
     bag = tmp_path / 'bag'
-    made = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'bag', 'from-video', str(asset('single_face.mp4')),
+    made = subprocess.run([sys.executable, '-m', 'neuroface_system.cli', 'bag', 'from-video', str(asset('single_face.mp4')),
                            str(bag)], capture_output=True, text=True)
     assert made.returncode == 0, made.stderr[-2000:]
     found, renders = record_faces_and_renders(ros_node)

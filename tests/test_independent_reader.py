@@ -21,7 +21,7 @@ needs_openface = pytest.mark.skipif(
 
 
 def neuroface(*args):
-    return subprocess.run([sys.executable, '-m', 'neuroface.cli', *map(str, args)], capture_output=True, text=True)
+    return subprocess.run([sys.executable, '-m', 'neuroface_system.cli', *map(str, args)], capture_output=True, text=True)
 
 
 def test_evaluate_refuses_a_missing_openface_binary_before_any_work(tmp_path, asset):

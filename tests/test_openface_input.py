@@ -45,7 +45,7 @@ def write_csv(path, rows, header=HEADER):
 
 
 def neuroface(*args):
-    return subprocess.run([sys.executable, '-m', 'neuroface.cli', *map(str, args)], capture_output=True, text=True)
+    return subprocess.run([sys.executable, '-m', 'neuroface_system.cli', *map(str, args)], capture_output=True, text=True)
 
 
 # --- read_openface_track: what a good CSV gives ---
@@ -205,7 +205,7 @@ def test_transfer_driven_by_a_real_openface_csv(tmp_path, asset):
     the activations are the network's answer to OpenFace's AUs, the neck target its pose, frame 99 holds."""
     from face_controller.evaluation import network_inputs
     from face_controller.network import ExpressionNetwork, default_weights_path
-    from neuroface.transfer import neck_target_from_source_pose
+    from neuroface_system.transfer import neck_target_from_source_pose
     csv_path = REFERENCE / 'WolfgangLanger_Pexels.mp4.dynamic.csv'
     out = tmp_path / 'out'
     frames = 110
@@ -369,7 +369,7 @@ def test_openface_replay_node_refuses_a_bad_csv(node_processes, tmp_path):
 
 
 def test_graph_source_openface(tmp_path):
-    from neuroface.commands.graph import graph_nodes, source_node
+    from neuroface_system.commands.graph import graph_nodes, source_node
     path = write_csv(tmp_path / 'a.csv', openface_rows(5))
     source = source_node(f'openface:{path}', loop=True)
     assert source == ('face_perception', 'openface_replay', 'openface_replay', 'openface_replay.yaml',

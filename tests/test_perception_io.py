@@ -48,7 +48,7 @@ def test_extract_cli_writes_openface_csv(tmp_path, asset):
     for name in ('happy.jpg', 'landscape.jpg'):
         shutil.copy(asset(name), tmp_path / name)
     out = tmp_path / 'aus.csv'
-    result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', str(tmp_path), '-o', str(out)],
+    result = subprocess.run([sys.executable, '-m', 'neuroface_system.cli', 'extract', str(tmp_path), '-o', str(out)],
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     header = out.read_text().splitlines()[0].split(', ')
@@ -63,7 +63,7 @@ def test_extract_cli_reads_against_a_neutral_photo(tmp_path, asset):
     weigh them change); a bad photo is refused by name."""
     def aus(*extra):
         out = tmp_path / 'aus.csv'
-        result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', asset('happy.jpg'), '-o', str(out),
+        result = subprocess.run([sys.executable, '-m', 'neuroface_system.cli', 'extract', asset('happy.jpg'), '-o', str(out),
                                  *extra], capture_output=True, text=True)
         assert result.returncode == 0, result.stderr
         row = read_openface_csv(out)[0]
@@ -74,7 +74,7 @@ def test_extract_cli_reads_against_a_neutral_photo(tmp_path, asset):
     assert np.abs(against_other - against_itself).max() > 0.05
     bad = tmp_path / 'blank.png'
     bad.write_text('no pixels here')
-    result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', asset('happy.jpg'), '-o',
+    result = subprocess.run([sys.executable, '-m', 'neuroface_system.cli', 'extract', asset('happy.jpg'), '-o',
                              str(tmp_path / 'o.csv'), '--neutral', str(bad)], capture_output=True, text=True)
     assert result.returncode == 2 and '--neutral' in result.stderr and 'blank.png' in result.stderr
     assert not (tmp_path / 'o.csv').exists()
@@ -83,7 +83,7 @@ def test_extract_cli_reads_against_a_neutral_photo(tmp_path, asset):
 def test_extract_cli_reports_unreadable_input(tmp_path):
     bad = tmp_path / 'x.png'
     bad.write_text('no pixels here')
-    result = subprocess.run([sys.executable, '-m', 'neuroface.cli', 'extract', str(bad), '-o', str(tmp_path / 'o.csv')],
+    result = subprocess.run([sys.executable, '-m', 'neuroface_system.cli', 'extract', str(bad), '-o', str(tmp_path / 'o.csv')],
                             capture_output=True, text=True)
     assert result.returncode == 2 and 'x.png' in result.stderr
     assert not (tmp_path / 'o.csv').exists()

@@ -14,7 +14,7 @@ from face_perception.head_pose import rotation_from_euler_xyz
 
 
 def neuroface(*args):
-    return subprocess.run([sys.executable, '-m', 'neuroface.cli', *map(str, args)], capture_output=True, text=True)
+    return subprocess.run([sys.executable, '-m', 'neuroface_system.cli', *map(str, args)], capture_output=True, text=True)
 
 
 @pytest.mark.slow

@@ -35,11 +35,18 @@ def register(prefix, package_dir):
         marker.write_text('')
         changed += 1
     changed += link(package_dir / 'package.xml', prefix / 'share' / name / 'package.xml')
-    for exe in console_scripts(package_dir):
+    executables = console_scripts(package_dir)
+    for exe in executables:
         script = prefix / 'bin' / exe
         if not script.exists():
             sys.exit(f'ament_register: {script} missing; is {name} pip-installed into {prefix}?')
         changed += link(script, prefix / 'lib' / name / exe)
+    # an executable the package no longer declares (moved to another package) must not stay findable here
+    lib = prefix / 'lib' / name
+    for stale in sorted(lib.iterdir()) if lib.is_dir() else ():
+        if stale.is_symlink() and stale.name not in executables:
+            stale.unlink()
+            changed += 1
     return changed
 
 

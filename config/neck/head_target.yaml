@@ -1,4 +1,4 @@
-# How an observed head pose becomes the neck's target in `neuroface transfer` (neuroface.transfer).
+# How an observed head pose becomes the neck's target in `neuroface transfer` (neuroface_system.transfer).
 # At the start of a transfer the neutral face is rendered at these neck poses (yaw, pitch, roll; degrees)
 # and read back with the extractor that reads the renders; an affine map read = G commanded + c is fitted
 # and reported in summary.json (head_pose.render_pose_calibration). With `apply`, each source pose is

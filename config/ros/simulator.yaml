@@ -1,4 +1,4 @@
-# simulator (face_sim): face tissue + neck multibody + renderer, reflex_controller composed into its
+# simulator (neuroface_system): face tissue + neck multibody + renderer, reflex_controller composed into its
 # 4 kHz physics loop; publishes /clock, /neck/joint_states, /neck/markers, face/image, face/mesh.
 simulator:
   ros__parameters:

@@ -11,6 +11,7 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>face_perception</exec_depend>
   <exec_depend>face_sim</exec_depend>
+  <exec_depend>neuroface</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

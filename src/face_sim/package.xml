@@ -7,14 +7,8 @@
   <maintainer email="neuroface@example.org">neuroface maintainers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>rclpy</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>builtin_interfaces</exec_depend>
-  <exec_depend>neck_controller</exec_depend>
+  <exec_depend>neuroface</exec_depend>
+  <exec_depend>neck_controller</exec_depend>   <!-- the neck's kinematics, to draw the neck (neck_pose.py) -->
 
   <test_depend>python3-pytest</test_depend>
 

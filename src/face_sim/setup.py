@@ -16,9 +16,4 @@ setup(
     maintainer_email='neuroface@example.org',
     description='Muscle-driven layered-skin face model, jaw and eyes, and its offscreen renderer.',
     license='Apache-2.0',
-    entry_points={
-        'console_scripts': [
-            'simulator = face_sim.nodes.simulator:main',
-        ],
-    },
 )

@@ -51,7 +51,7 @@ def generate_test_description():
         raise RuntimeError('launch tests must run under tools/ros-isolated: ROS_AUTOMATIC_DISCOVERY_RANGE is not '
                            'LOCALHOST (use tests/launch/run_launch_tests.sh)')
     from neuroface.assets import asset_path
-    from neuroface.commands.graph import parameters_file, source_node
+    from neuroface_system.commands.graph import parameters_file, source_node
     folder = Path(tempfile.mkdtemp(prefix='neuroface-launch-test-'))
     atexit.register(shutil.rmtree, folder, True)
     video = folder / 'input.mp4'

@@ -10,14 +10,14 @@ import sys
 # name -> (module, one-line help)
 COMMANDS = {
     'bag': ('face_perception.bag_command', 'write a video into a rosbag2, record topics of a running graph, inspect a bag'),
-    'demo': ('neuroface.commands.demo', 'run the main job on the default input (a real face video)'),
+    'demo': ('neuroface_system.commands.demo', 'run the main job on the default input (a real face video)'),
     'extract': ('face_perception.extract_command', 'extract AUs and head pose to an OpenFace-style CSV'),
-    'fetch-assets': ('neuroface.commands.fetch_assets', 'download and sha256-check models and test media'),
+    'fetch-assets': ('neuroface_system.commands.fetch_assets', 'download and sha256-check models and test media'),
     'generate': ('face_controller.generate_command', 'generate (AUs, activations) training pairs from the face model'),
-    'graph': ('neuroface.commands.graph', 'run the ROS 2 node graph (one process or --processes) without a ROS install'),
+    'graph': ('neuroface_system.commands.graph', 'run the ROS 2 node graph (one process or --processes) without a ROS install'),
     'neck-train': ('neck_controller.train_command',
                    "generate equilibrium data from the neck model and train the voluntary controller's network"),
-    'transfer': ('neuroface.commands.transfer', 'transfer a face video/image/bag onto the model: side-by-side output'),
+    'transfer': ('neuroface_system.commands.transfer', 'transfer a face video/image/bag onto the model: side-by-side output'),
     'render': ('face_sim.render_command',
                'render the biomechanical face (activations, expression, muscle, or --sheet) to PNG'),
     'train': ('face_controller.train_command', 'train the FACS -> muscle network on a generated data set'),

@@ -1,6 +1,6 @@
 """Compile the numba kernels of the face and the neck once, into their on-disk caches, so that the first
 graph, transfer or test after set-up does not spend its first seconds compiling (a cold simulator renders
-fewer faces while its source already plays).  Run by setup.sh: `python -m neuroface.warm_up`."""
+fewer faces while its source already plays).  Run by setup.sh: `python -m neuroface_system.warm_up`."""
 import time
 
 

@@ -77,7 +77,7 @@ def run(args):
     import sys
     import time
     from face_perception.extractor import AUExtractor, neutral_from_image
-    from neuroface.transfer import SideBySideWriter, Transfer, write_outputs
+    from neuroface_system.transfer import SideBySideWriter, Transfer, write_outputs
     seconds = {}
     started = time.perf_counter()
     if args.aus and args.neutral:
@@ -115,7 +115,7 @@ def run(args):
     seconds['write'] = time.perf_counter() - started
     if reader is not None:
         from pathlib import Path
-        from neuroface.transfer import read_both_halves
+        from neuroface_system.transfer import read_both_halves
         started = time.perf_counter()
         video = None if still or is_bag(args.input) else args.input
         summary['independent_reader'] = read_both_halves(reader.binary, frames, video, side_by_side.avatar_path,

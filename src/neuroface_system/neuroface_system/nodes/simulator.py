@@ -24,7 +24,7 @@ from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from face_sim.head_simulation import HeadSimulation
+from neuroface_system.head_simulation import HeadSimulation
 from neuroface import ros_lifecycle, stamps
 from neuroface.ros_messages import named_vector, rgb_to_image, vector_values
 

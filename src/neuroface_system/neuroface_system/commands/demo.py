@@ -10,7 +10,7 @@ def add_arguments(parser):
 def run(args):
     import argparse
     from neuroface.assets import asset_path
-    from neuroface.commands import transfer
+    from neuroface_system.commands import transfer
     video = asset_path('WolfgangLanger_Pexels.mp4')
     print(f'demo: transferring {video.name} into {args.output}/')
     # through transfer's own parser, so that every transfer option has its default here too
