@@ -33,7 +33,7 @@ def test_every_entry_is_a_console_script_with_a_parameter_section_and_a_class():
 
 
 def test_graph_command_and_launch_files_read_the_registry():
-    from neuroface.commands import graph
+    from neuroface_system.commands import graph
     registry = node_registry.load()
     assert [n[1] for n in graph.NODES] == registry.names()
     openface = graph.graph_nodes(graph._row(registry.sources['openface']) + ({},))
@@ -57,3 +57,25 @@ def test_parameters_declared_from_config_have_a_default_there():
     # the reflex gains are the model's own, written once
     _, reflex = parameter_defaults('reflex_controller')
     assert 'kp' not in reflex and 'kd' not in reflex
+
+
+def test_no_node_writes_a_default_in_code():
+    """Every node file under src/*/*/nodes declares its parameters from config/ros (declare_defaults), each
+    named there; `declare_parameter(name, <literal>)` would be a second copy of a default."""
+    import ast
+    from neuroface.ros_lifecycle import parameter_defaults
+    node_files = sorted(p for p in (REPO / 'src').glob('*/*/nodes/*.py') if p.name != '__init__.py')
+    assert len(node_files) >= 8
+    for path in node_files:
+        declared = []
+        for call in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(call, ast.Call) or not isinstance(call.func, ast.Attribute):
+                continue
+            if call.func.attr == 'declare_parameter' and len(call.args) > 1:
+                assert not isinstance(call.args[1], ast.Constant), \
+                    f'{path.name}:{call.lineno} writes the default of {ast.unparse(call.args[0])} in code'
+            if call.func.attr == 'declare_defaults':
+                declared += [a.value for a in call.args[1:] if isinstance(a, ast.Constant)]
+        if declared:
+            file, defaults = parameter_defaults(path.stem)
+            assert set(declared) <= set(defaults), f'{path.stem}: {file} lacks {set(declared) - set(defaults)}'

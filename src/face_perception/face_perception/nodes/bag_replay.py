@@ -35,16 +35,13 @@ class BagReplay(Node):
 
     def __init__(self):
         super().__init__('bag_replay')
-        self.declare_parameter('bag', '')                   # rosbag2 directory (or its .mcap / .db3 file)
-        self.declare_parameter('rate', 1.0)                 # playback speed factor
-        self.declare_parameter('loop', False)
-        self.declare_parameter('topics', Parameter.Type.STRING_ARRAY)  # unset: every topic of the bag
-        self.declare_parameter('reliability', '')           # '' = as offered in the bag | reliable | best_effort
-        self.declare_parameter('publish_clock', False)      # /clock from the bag's timestamps
-        self.declare_parameter('clock_frequency', 40.0)     # Hz of /clock between messages (0: per message only)
-        self.declare_parameter('wait_for_subscribers', 0)   # start once every topic has this many subscribers
-        self.declare_parameter('start_delay', 0.0)          # s between that and the first message
-        self.declare_parameter('shutdown_on_end', False)    # end the process when the bag ends
+        # defaults: config/ros/bag_replay.yaml (bag: the rosbag2 folder or its .mcap / .db3; rate: playback speed;
+        # reliability '' = as offered in the bag; publish_clock: /clock from the bag's time, clock_frequency Hz
+        # between messages (0: per message only); start once every topic has wait_for_subscribers subscribers,
+        # start_delay s later; shutdown_on_end: end the process with the bag)
+        ros_lifecycle.declare_defaults(self, 'bag', 'rate', 'loop', 'reliability', 'publish_clock', 'clock_frequency',
+                                       'wait_for_subscribers', 'start_delay', 'shutdown_on_end')
+        self.declare_parameter('topics', Parameter.Type.STRING_ARRAY)  # unset: every topic of the bag (no default)
 
         self.bag = self.get_parameter('bag').value
         if not self.bag:

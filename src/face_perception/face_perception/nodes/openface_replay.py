@@ -27,14 +27,11 @@ class OpenFaceReplayNode(Node):
 
     def __init__(self):
         super().__init__('openface_replay')
-        self.declare_parameter('csv', '')                   # the OpenFace CSV to replay
-        self.declare_parameter('rate', 1.0)                 # playback speed factor
-        self.declare_parameter('fps', 0.0)                  # 0: the CSV's timestamps; > 0: this rate (CSVs of stills)
-        self.declare_parameter('loop', False)
-        self.declare_parameter('frame_id', 'camera')        # header.frame_id, the camera frame of the pose
-        self.declare_parameter('wait_for_subscribers', 0)   # start once both topics have this many subscribers
-        self.declare_parameter('start_delay', 0.0)          # s between that and the first row
-        self.declare_parameter('shutdown_on_end', False)    # end the process after the last row
+        # defaults: config/ros/openface_replay.yaml (csv: the OpenFace CSV; rate: playback speed; fps 0 = the CSV's
+        # timestamps, > 0 this rate (CSVs of stills); frame_id: the camera frame of the pose; start once both topics
+        # have wait_for_subscribers subscribers, start_delay s later; shutdown_on_end: end after the last row)
+        ros_lifecycle.declare_defaults(self, 'csv', 'rate', 'fps', 'loop', 'frame_id', 'wait_for_subscribers',
+                                       'start_delay', 'shutdown_on_end')
         path = self.get_parameter('csv').value
         if not path:
             raise ValueError('parameter csv is empty: give the OpenFace CSV to replay')

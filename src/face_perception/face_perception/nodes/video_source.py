@@ -12,11 +12,9 @@ class VideoSource(Node):
 
     def __init__(self):
         super().__init__('video_source')
-        self.declare_parameter('source', '0')             # camera index, camera:N, video, folder or image
-        self.declare_parameter('fps', 0.0)                # 0: the input's native rate
-        self.declare_parameter('loop', False)
-        self.declare_parameter('frame_id', 'camera')
-        self.declare_parameter('shutdown_on_end', False)  # end the process when the input ends
+        # defaults: config/ros/video_source.yaml (source: camera index, camera:N, video, folder or image; fps 0 =
+        # the input's native rate; shutdown_on_end: end the process when the input ends)
+        ros_lifecycle.declare_defaults(self, 'source', 'fps', 'loop', 'frame_id', 'shutdown_on_end')
         self.publisher = self.create_publisher(Image, 'camera/image_raw', qos_profile_sensor_data)
 
         source = self.get_parameter('source').value
