@@ -41,6 +41,10 @@ nodes:
     executable: voluntary_controller
     parameters: voluntary_controller.yaml
     class: neck_controller.nodes.voluntary_controller:VoluntaryControllerNode
+    # `neuroface graph` starts it once the simulator is built: on 2 cores its start-up (neck model, numba)
+    # would slow the nodes the first face waits for; the reflex holds the neck meanwhile. Launch files start
+    # every node at once.
+    starts_after: [simulator]
   - package: neuroface_system   # the whole head: face_sim and neck_controller composed
     executable: simulator
     parameters: simulator.yaml          # also holds reflex_controller's parameters

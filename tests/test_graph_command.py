@@ -14,12 +14,16 @@ pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 @pytest.mark.parametrize('mode', ['--processes', '--one-process'])
 def test_graph_command_renders_the_face(ros_node, asset, mode):
-    renders, activations = [], []
+    """... and the neck's voluntary controller, which --processes starts once the simulator is built
+    (node_graph.yaml `starts_after`), sends its muscle commands."""
+    renders, activations, commands = [], [], []
     ros_node.create_subscription(Image, 'face/image', renders.append, 10)
     ros_node.create_subscription(JointState, 'face/muscle_activations', activations.append, 10)
+    ros_node.create_subscription(JointState, '/neck/muscle_commands', commands.append, 10)
     returncode, output, pid = run_graph_until(
-        ros_node, asset('single_face.mp4'), lambda: len(renders) >= 3 and len(activations) >= 3,
-        lambda: f'{mode}: {len(renders)} renders, {len(activations)} activation messages', options=(mode,))
+        ros_node, asset('single_face.mp4'), lambda: len(renders) >= 3 and len(activations) >= 3 and len(commands) >= 3,
+        lambda: f'{mode}: {len(renders)} renders, {len(activations)} activation messages, {len(commands)} neck commands',
+        options=(mode,))
     assert returncode == 0, output[-2000:]
     with pytest.raises(ProcessLookupError):
         os.killpg(pid, 0)   # the whole process group is gone

@@ -3,7 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from neuroface import quiet
+from neuroface import mediapipe_start, quiet
 from neuroface.assets import face_landmarker_model
 
 
@@ -31,7 +31,7 @@ class FaceLandmarker:
         if running_mode not in ('image', 'video'):
             raise ValueError(f"running_mode must be 'image' or 'video', got {running_mode!r}")
         with quiet.native_start_up():   # absl / TF Lite start-up lines on fd 2 (NEUROFACE_VERBOSE=1 shows them)
-            import mediapipe as mp
+            mp = mediapipe_start.import_mediapipe()   # without matplotlib.pyplot (mp.solutions' drawing helpers)
             from mediapipe.tasks.python import BaseOptions, vision
         self._mp = mp
         self.running_mode = running_mode

@@ -16,6 +16,7 @@ class NodeEntry:
     node_class: str           # 'module:Class', what `neuroface graph --one-process` builds
     composes: tuple = ()      # nodes living in this node's process (the simulator's reflex_controller)
     replaces: tuple = ()      # graph nodes a source stands in for (openface_replay: au_extractor)
+    starts_after: tuple = ()  # `neuroface graph` starts it once these nodes are built (off the first face's path)
 
     @property
     def name(self):
@@ -48,7 +49,7 @@ class Registry:
 def _entry(data):
     return NodeEntry(package=data['package'], executable=data['executable'], parameters=data['parameters'],
                      node_class=data['class'], composes=tuple(data.get('composes', ())),
-                     replaces=tuple(data.get('replaces', ())))
+                     replaces=tuple(data.get('replaces', ())), starts_after=tuple(data.get('starts_after', ())))
 
 
 def load(path=None):

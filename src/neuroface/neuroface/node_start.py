@@ -32,3 +32,20 @@ def exit_quietly_until_started(package):
             signal.signal(signum, _exit_now)
     except ValueError:   # not the main thread: leave the handlers alone
         pass
+
+
+READY_FD = 'NEUROFACE_READY_FD'
+
+
+def report_ready(name):
+    """Tell whoever started this process that the node is built: its name and a newline on the pipe whose
+    write end $NEUROFACE_READY_FD names (`neuroface graph` holds back the nodes its registry starts after
+    another); nothing without it."""
+    fd = os.environ.pop(READY_FD, None)
+    if fd is None:
+        return
+    try:
+        os.write(int(fd), f'{name}\n'.encode())
+        os.close(int(fd))
+    except (OSError, ValueError):   # the reader went away: nobody waits for it
+        pass

@@ -8,6 +8,8 @@ import threading
 import rclpy
 from rclpy.signals import SignalHandlerOptions
 
+from neuroface import node_start
+
 
 class StartUpInterrupted(BaseException):
     """Raised in the main thread by SIGINT/SIGTERM while `build` constructs the node (a BaseException, so
@@ -39,7 +41,9 @@ def build(name, node_class, errors=(ValueError,)):
     during construction ends the process with status 0."""
     _building.set()
     try:
-        return node_class()
+        node = node_class()
+        node_start.report_ready(name)
+        return node
     except BaseException as error:
         # raised inside a C extension's module init (mujoco's pybind11 turned it into 'ImportError:
         # initialization failed', in a stress run) the interruption comes back as another exception

@@ -10,21 +10,34 @@ class HeadSimulation:
     """advance(seconds, reflex_update) steps physics; face_step() moves the skin; render() draws it.
 
     The renderer's GL context belongs to the thread that builds it: call `build_renderer` from the
-    thread that will call `render`."""
+    thread that will call `render`. With `build=False` the neck and the face are built later, by
+    `build_neck` and `build_face` (or `build_renderer`), so that two threads can build them at once: the
+    simulator node builds the face and its renderer on its face thread while the neck is built beside it."""
 
-    def __init__(self, face_iterations=None):
-        from neck_controller.simulation import NeckSimulation
+    def __init__(self, face_iterations=None, build=True):
         from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
-        from face_sim.tissue import FaceModel
-        self.neck = NeckSimulation(voluntary=False)
-        self.face = FaceModel()
-        self.renderer = None
+        self.neck = self.face = self.renderer = None
         self.actuator_names = list(ACTUATOR_NAMES)
         self.face_activation = neutral_activation()
         self.face_iterations = face_iterations
+        if build:
+            self.build_neck()
+            self.build_face()
+
+    def build_neck(self):
+        from neck_controller.simulation import NeckSimulation
+        self.neck = NeckSimulation(voluntary=False)
+        return self.neck
+
+    def build_face(self):
+        from face_sim.tissue import FaceModel
+        self.face = FaceModel()
+        return self.face
 
     def build_renderer(self, width=256, height=256):
         from face_sim.renderer import FaceRenderer
+        if self.face is None:
+            self.build_face()
         self.renderer = FaceRenderer(width, height, model=self.face)
         return self.renderer
 

@@ -15,7 +15,7 @@ import threading
 import time
 from pathlib import Path
 
-from neuroface import node_registry
+from neuroface import node_registry, node_start
 
 
 @functools.lru_cache(maxsize=None)
@@ -47,8 +47,10 @@ def add_arguments(parser):
     parser.add_argument('--use-sim-time', action='store_true', help='all nodes but the simulator follow /clock')
 
 
-def source_node(spec, loop):
-    """(package, executable, node name, params file, overrides) of the frame source for `spec`."""
+def source_node(spec, loop, check=True):
+    """(package, executable, node name, params file, overrides) of the frame source for `spec`; `check`:
+    open a video, folder or image as video_source would, and raise FileNotFoundError if it cannot
+    (`check_source`, which `run_processes` calls while the graph's nodes start)."""
     if spec.startswith('openface:'):
         from face_perception.openface_csv import read_openface_track
         path = Path(spec[len('openface:'):])
@@ -60,14 +62,22 @@ def source_node(spec, loop):
             raise FileNotFoundError(f'--source {spec}: no bag at {path}')
         return _row(registry().sources['bag']) + ({'bag': str(path), 'loop': loop},)
     camera = spec.startswith('camera:') or spec.isdigit()
-    if not camera:  # what video_source would open: a video, an image folder or one image
-        from face_perception.frame_sources import FrameSourceError, open_source
-        try:
-            open_source(spec)
-        except FrameSourceError as error:
-            raise FileNotFoundError(f'--source {spec}: {error} (expected a video file, image folder, image, '
-                                    'camera:N or bag:DIR)') from error
+    if check:
+        check_source(spec)
     return _row(registry().sources['camera' if camera else 'video']) + ({'source': spec, 'loop': loop},)
+
+
+def check_source(spec):
+    """What video_source would open (a video, an image folder or one image) opens; FileNotFoundError if not.
+    A camera, a bag or an OpenFace CSV is checked by `source_node` itself."""
+    if spec.startswith(('camera:', 'bag:', 'openface:')) or spec.isdigit():
+        return
+    from face_perception.frame_sources import FrameSourceError, open_source   # cv2: ~0.5 s of a loaded start
+    try:
+        open_source(spec)
+    except FrameSourceError as error:
+        raise FileNotFoundError(f'--source {spec}: {error} (expected a video file, image folder, image, '
+                                'camera:N or bag:DIR)') from error
 
 
 def graph_nodes(source):
@@ -133,30 +143,65 @@ def run_composed(source, params_file, duration):
     return 0
 
 
-def run_processes(source, params_file, duration, stop_timeout=10.0):
+def run_processes(source, params_file, duration, stop_timeout=10.0, check=None, hold_timeout=20.0):
+    """One process per node. The source starts last (everything listens when frames flow); a node whose
+    registry entry `starts_after` others starts once they report themselves built (node_start.report_ready,
+    through a pipe) or after `hold_timeout` s. `check()` runs while the first nodes start (the source's check:
+    its imports no longer delay them); an error there stops them and is raised."""
     bin_dir = Path(sys.executable).parent
     processes = []
+    ready_read, ready_write = os.pipe()
+    os.set_blocking(ready_read, False)
+    ready, ready_text = set(), b''
+    env = dict(os.environ, **{node_start.READY_FD: str(ready_write)})
+
+    def start(executable):
+        processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
+                                          start_new_session=True, env=env, pass_fds=(ready_write,)))
+
+    def poll_ready():
+        nonlocal ready_text
+        try:
+            ready_text += os.read(ready_read, 4096)
+        except BlockingIOError:
+            pass
+        ready.update(line.decode() for line in ready_text.split(b'\n')[:-1])
+
     # Explicit handlers, not Python's KeyboardInterrupt: a shell starts background jobs with SIGINT
     # ignored, and Python then installs no SIGINT handler at all (so Ctrl-C / `kill -INT` did nothing
     # and the nodes outlived a SIGKILL of this process). SIGTERM (systemd, docker stop) stops it too.
     stopping = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stopping.set())
+    held = [row[1] for row in graph_nodes(source) if registry().node(row[1]).starts_after]
     try:
-        for package, executable, _, _ in graph_nodes(source) + [source[:4]]:
-            processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
-                                              start_new_session=True))
+        for package, executable, _, _ in graph_nodes(source):
+            if executable not in held:
+                start(executable)
             if stopping.is_set():
                 return 0
-        print(f'graph: {len(processes)} processes; Ctrl-C to stop', flush=True)
+        if check is not None:
+            check()
+        start(source[1])
+        started = time.monotonic()
+        print(f'graph: {len(processes) + len(held)} processes; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None
         while not stopping.is_set() and (end is None or time.monotonic() < end):
-            time.sleep(0.2)
+            time.sleep(0.05 if held else 0.2)
+            if held:
+                poll_ready()
+                for executable in list(held):
+                    if set(registry().node(executable).starts_after) <= ready or \
+                            time.monotonic() - started > hold_timeout:
+                        held.remove(executable)
+                        start(executable)
             dead = [p for p in processes if p.poll() is not None and p.returncode not in (0,)]
             if dead:
                 print(f'graph: a node exited with {dead[0].returncode}: {dead[0].args[0]}', file=sys.stderr)
                 return 1
     finally:
+        os.close(ready_write)
+        os.close(ready_read)
         stop_processes(processes, stop_timeout)
     return 0
 
@@ -186,11 +231,11 @@ def stop_processes(processes, timeout):
 
 
 def run(args):
-    source = source_node(args.source, args.loop)
+    source = source_node(args.source, args.loop, check=args.one_process)
     params_file = parameters_file(source, args.use_sim_time)
     try:
         if args.one_process:
             return run_composed(source, params_file, args.duration)
-        return run_processes(source, params_file, args.duration)
+        return run_processes(source, params_file, args.duration, check=lambda: check_source(args.source))
     finally:
         os.unlink(params_file)

@@ -55,7 +55,16 @@ class Simulator(Node):
         self.frame_id = self.get_parameter('frame_id').value
         self.max_sim_time = self.get_parameter('max_sim_time').value
 
-        self.sim = HeadSimulation()
+        # The GL context belongs to the thread that creates it: the face thread builds the face model and its
+        # renderer (while this thread builds the neck: the GL driver's and MuJoCo's compiles overlap), then
+        # both threads wait for `start()`.
+        self.sim = HeadSimulation(build=False)
+        self._go = threading.Event()
+        self._renderer_built = threading.Event()
+        self._build_error = None
+        self.face_thread = threading.Thread(target=self._face_main, args=(size,), name='face', daemon=True)
+        self.face_thread.start()
+        self.sim.build_neck()
         from neck_controller.skeleton import NeckSkeleton
         self.skeleton = NeckSkeleton()
         from neck_controller.nodes.reflex_controller import ReflexControllerNode
@@ -79,15 +88,8 @@ class Simulator(Node):
         self.skeleton_publisher = self.create_publisher(MarkerArray, '/neck/markers', 10)
         self.create_subscription(JointState, 'face/muscle_activations', self.activation_callback, 10)
 
-        # The GL context belongs to the thread that creates it: the face thread builds the renderer,
-        # then both threads wait for `start()`.
-        self._go = threading.Event()
-        self._renderer_built = threading.Event()
-        self._build_error = None
         self.physics_thread = threading.Thread(target=self._run, args=(self.physics_loop,), name='physics',
                                                daemon=True)
-        self.face_thread = threading.Thread(target=self._face_main, args=(size,), name='face', daemon=True)
-        self.face_thread.start()
         self._renderer_built.wait()
         if self._build_error is not None:
             raise self._build_error
