@@ -20,3 +20,34 @@ def test_face_landmarker_starts_without_matplotlib_and_the_drawing_helpers_still
     assert done.returncode == 0, done.stderr[-2000:]
     assert 'pyplot after the landmarker: False' in done.stdout, done.stdout
     assert 'drawing helpers work: True True' in done.stdout, done.stdout
+
+
+MISSES = '''
+import gc
+from numba.core.registry import CPUDispatcher
+from neck_controller.voluntary import build_voluntary_controller
+from neuroface_system.head_simulation import HeadSimulation
+sim = HeadSimulation()
+sim.build_renderer(64, 64)
+controller, _ = build_voluntary_controller()
+for _ in range(3):
+    sim.face_step()
+    sim.render()
+    sim.advance(0.01, sim.neck.reflex.update)
+    controller.update(sim.time, controller.period, sim.neck.data.qpos.copy(), sim.neck.data.qvel.copy())
+kernels = [obj for obj in gc.get_objects() if isinstance(obj, CPUDispatcher)]
+print('kernels run:', sum(bool(k.stats.cache_hits) for k in kernels))
+print('compiled here:', sorted(f'{k.py_func.__module__}.{k.py_func.__name__}' for k in kernels if k.stats.cache_misses))
+'''
+
+
+def test_after_the_warm_up_the_graph_compiles_no_numba_kernel():
+    """setup.sh's `python -m neuroface_system.warm_up` leaves every kernel the simulator and the voluntary controller
+    run in numba's cache: a fresh process building and stepping them loads each one and compiles none."""
+    warm = subprocess.run([sys.executable, '-m', 'neuroface_system.warm_up'], capture_output=True, text=True, timeout=600)
+    assert warm.returncode == 0, warm.stderr[-2000:]
+    done = subprocess.run([sys.executable, '-c', MISSES], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    lines = dict(line.split(': ', 1) for line in done.stdout.splitlines() if ': ' in line)
+    assert int(lines['kernels run']) >= 5, done.stdout
+    assert lines['compiled here'] == '[]', done.stdout
