@@ -64,3 +64,21 @@ def test_neutral_photo_of_the_same_face(rgb_of, tmp_path):
         neutral_from_image(tmp_path)
     with pytest.raises(ValueError, match='gone.jpg'):
         neutral_from_image(tmp_path / 'gone.jpg')
+
+
+def test_running_neutral_is_refreshed_every_few_frames_after_the_first():
+    """update_every_frames N: the percentile follows every frame over the first 10 N frames, then is
+    recomputed every N frames (and holds in between)."""
+    baseline = NeutralBaseline(running=True, config=dict(CONFIG, update_every_frames=5))
+    values = list(np.linspace(-0.3, -0.5, 50))          # falling: each new frame lowers the 10th percentile
+    for k, v in enumerate(values):
+        rel = baseline.add_relative({'chin_raise': float(v)})['chin_raise_rel']
+        assert rel == pytest.approx(v - np.percentile(values[:k + 1], 10))
+    later = [-0.6, -0.7, -0.8, -0.9, -1.0]
+    neutral = [v - baseline.add_relative({'chin_raise': v})['chin_raise_rel'] for v in later]
+    # frames 51-54 keep the neutral of frame 50; frame 55 recomputes it over all 55
+    assert neutral[:4] == pytest.approx([np.percentile(values, 10)] * 4)
+    assert neutral[4] == pytest.approx(np.percentile(values + later, 10))
+    assert neutral[4] < neutral[0] - 0.01
+    with pytest.raises(ValueError, match='update_every_frames'):
+        NeutralBaseline(config=dict(CONFIG, update_every_frames=0))

@@ -21,3 +21,6 @@ relative_features: [chin_raise, lip_gap, eye_aperture, brow_raise, brow_outer_ra
 # - a still without one: none, so every '_rel' feature is 0.
 running_percentile: 10
 window_frames: 3000
+# the running percentile is recomputed every frame over a stream's first 10 x update_every_frames frames,
+# then every update_every_frames frames (a full 3000-frame window costs ~1.8 ms a frame on a loaded core)
+update_every_frames: 10

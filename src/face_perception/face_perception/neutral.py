@@ -19,15 +19,22 @@ class NeutralBaseline:
         self.names = tuple(config['relative_features'])
         self.percentile = float(config['running_percentile'])
         window = int(config['window_frames'])
+        # the percentile over a full window costs ~1.8 ms a frame on a loaded core; after `window` frames
+        # it moves by a frame's worth only every few frames, so it is recomputed every `update_every` frames
+        self.update_every = int(config.get('update_every_frames', 1))
         if not 0.0 <= self.percentile <= 100.0:
             raise ValueError(f'perception/neutral.yaml: running_percentile must be in [0, 100], got {self.percentile}')
         if window < 1:
             raise ValueError(f'perception/neutral.yaml: window_frames must be >= 1, got {window}')
+        if self.update_every < 1:
+            raise ValueError(f'perception/neutral.yaml: update_every_frames must be >= 1, got {self.update_every}')
         self.fixed = None
         self.running = running
-        # the last `window` frames' values, one row per frame (a ring), read by one percentile call a frame
+        # the last `window` frames' values, one row per frame (a ring), read by one percentile call per refresh
         self.history = np.zeros((window, len(self.names)))
         self.seen = 0
+        self._running_value = None               # the running neutral last computed, and at which `seen`
+        self._computed_at = 0
         if neutral is not None:
             self.set(neutral)
 
@@ -57,5 +64,12 @@ class NeutralBaseline:
         if self.fixed is not None:
             return [self.fixed[name] for name in self.names]
         if self.running and self.seen:
-            return np.percentile(self.history[:min(self.seen, len(self.history))], self.percentile, axis=0)
+            # every frame over the first 10 x `update_every` frames (the neutral of a short clip moves
+            # fast, and a percentile of a few rows is cheap), then every `update_every` frames
+            if (self._running_value is None or self.seen <= 10 * self.update_every or
+                    self.seen - self._computed_at >= self.update_every):
+                self._running_value = np.percentile(self.history[:min(self.seen, len(self.history))],
+                                                    self.percentile, axis=0)
+                self._computed_at = self.seen
+            return self._running_value
         return None
