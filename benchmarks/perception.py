@@ -21,6 +21,9 @@ import os
 import time
 
 os.environ.setdefault('GLOG_minloglevel', '2')
+# one BLAS thread: the fits' small solves ran 15x slower with OpenBLAS's threads on a shared 2-core machine
+for _name in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS'):
+    os.environ.setdefault(_name, '1')
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402

@@ -87,3 +87,16 @@ def test_render_mapping_reads_unseen_renders_like_openface():
     r = [au_fitting.pearson(ours[:, k], theirs[:, k]) for k in range(len(AU_NAMES))]
     assert np.nanmedian(r) >= 0.55, dict(zip(AU_NAMES, np.round(r, 2)))
     assert sum(value >= 0.6 for value in r) >= 9
+
+
+def test_predict_and_the_cached_feature_rows_follow_the_entry():
+    """predict is offset + sum of weight x feature, clipped to 0-5, whatever order the entry names its
+    features in and however many fits read the same samples before (feature_matrix keeps their rows)."""
+    samples = synthetic(n=30)
+    au_fitting.fit_ridge(samples, 'AU01', 0.01)               # caches the rows of every feature, sorted
+    entry = {'offset': -0.5, 'features': {'b': 4.0, 'a': 2.0}}
+    expected = np.clip([-0.5 + 4.0 * s['features']['b'] + 2.0 * s['features']['a'] for s in samples], 0.0, 5.0)
+    assert au_fitting.predict(entry, samples) == pytest.approx(expected)
+    assert au_fitting.predict({'offset': 7.0, 'features': {}}, samples) == pytest.approx([5.0] * len(samples))
+    assert au_fitting.feature_matrix(samples[:2], ['b', 'a'])[0] == pytest.approx(
+        [samples[0]['features']['b'], samples[0]['features']['a']])

@@ -31,10 +31,25 @@ def input_weights(samples):
     return w * len(w) / w.sum()
 
 
+def feature_matrix(samples, names):
+    """(len(samples), len(names)) array of the samples' features. Each sample keeps its row for these
+    names (under '_rows'), so the many fits of a cross-validation build each row once; a sample's
+    features must not change after its first fit."""
+    key = tuple(names)
+    rows = []
+    for s in samples:
+        cache = s.setdefault('_rows', {})
+        row = cache.get(key)
+        if row is None:
+            row = cache[key] = np.array([s['features'][n] for n in names], dtype=float)
+        rows.append(row)
+    return np.array(rows).reshape(len(samples), len(key))
+
+
 def fit_ridge(samples, au, strength, names=None):
     """{'offset', 'features'} of a weighted ridge fit of `au` on every feature (or `names`)."""
     names = sorted(samples[0]['features']) if names is None else list(names)
-    x = np.array([[s['features'][n] for n in names] for s in samples])
+    x = feature_matrix(samples, names)
     y = np.array([s['openface'][f'{au}_r'] for s in samples])
     w = input_weights(samples)
     mean = w @ x / w.sum()
@@ -51,8 +66,9 @@ def fit_ridge(samples, au, strength, names=None):
 
 def predict(entry, samples):
     """The clipped AU values of one mapping entry for `samples`."""
-    value = entry['offset'] + sum(wt * np.array([s['features'][n] for s in samples])
-                                  for n, wt in entry['features'].items())
+    names = list(entry['features'])
+    weights = np.array([entry['features'][n] for n in names], dtype=float)
+    value = entry['offset'] + (feature_matrix(samples, names) @ weights if names else np.zeros(len(samples)))
     return np.clip(value, 0.0, 5.0)
 
 

@@ -11,10 +11,14 @@ import json
 import os
 from pathlib import Path
 
-import numpy as np
-import yaml
+if __name__ == '__main__':   # one BLAS thread: its small solves ran 15x slower threaded on a shared 2-core machine
+    for _name in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS'):
+        os.environ.setdefault(_name, '1')
 
-from neuroface.paths import config_dir
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+from neuroface.paths import config_dir  # noqa: E402
 
 REFERENCE_DIR = Path(os.environ.get('NEUROFACE_OPENFACE_REFERENCE', Path(__file__).resolve().parents[3].parent /
                                     'shared' / 'reference' / 'openface'))
@@ -87,6 +91,7 @@ def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
     """
     from scipy.optimize import lsq_linear
     from face_perception.action_units import AU_NAMES
+    from face_perception.au_fitting import feature_matrix
     counts = {}
     for s in samples:
         counts[s['input']] = counts.get(s['input'], 0) + 1
@@ -95,7 +100,7 @@ def fit(samples, candidates, ridge=0.05, primary_floor=1.5):
     mapping = {}
     for au in (au for au in AU_NAMES if au in candidates):
         names = list(candidates[au])
-        x = np.array([[s['features'][n] for n in names] for s in samples])
+        x = feature_matrix(samples, names)
         y = np.array([s['openface'][f'{au}_r'] for s in samples])
         mean, std = x.mean(axis=0), x.std(axis=0)
         usable = std > 1e-3
