@@ -1,6 +1,6 @@
 # The head around the face mask, the neck and the top of the torso, as the renderer draws them
 # (cm, head frame at rest: x subject's left, y up, z forward; colours RGB 0-255).
-enabled: false               # false: the face mask alone, as before issue 18
+enabled: true                # false: the face mask alone, as before issue 18 (on since session 11: docs/face.md)
 camera:                      # overrides render.yaml's camera when the head is drawn: head and shoulders
   distance_cm: 61.0
   target: [0.0, -2.0, 0.0]

@@ -9,6 +9,8 @@
 #   single_face     apply false 0.31 / 2.38 / 0.14   apply true 0.36 / 2.08 / 0.17
 # and with from_plan (the default since): WolfgangLanger 0.88 / 1.51 / 0.31, single_face 0.25 / 2.01 / 0.10
 # (apply false; the neck then tracks its command to 0.25 / 0.25 / 0.14 and 0.08 / 0.19 / 0.05).
+# With the full head drawn (config/face/head.yaml enabled, session 11): WolfgangLanger 0.51 / 1.16 / 0.31,
+# single_face 0.51 / 1.36 / 0.41.
 # The pitch that remains is the extractor reading our rendered expressions (brow, lid and mouth muscles)
 # as 1-2 deg nose-up, not the neck nor the map, so `apply` stays off: compensating the reader is not
 # transferring the pose.
