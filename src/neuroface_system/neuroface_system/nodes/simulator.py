@@ -98,6 +98,9 @@ class Simulator(Node):
     def _face_main(self, size):
         try:
             self.sim.build_renderer(size, size)
+            # one render before the clock starts: the first one compiles the GL driver's shaders (with the full
+            # head, a second or more on a loaded machine), which would otherwise fall in the first frame slots
+            self.sim.renderer.render(jaw_pose=(np.eye(3), np.zeros(3)))
         except Exception as error:  # handed to the constructor, which raises it
             self._build_error = error
             self._renderer_built.set()
