@@ -50,7 +50,10 @@ def build(name, node_class, errors=(ValueError,)):
         if _interrupted.is_set():
             print(f'{name}: stopped while starting', flush=True)
             rclpy.try_shutdown()
-            raise SystemExit(0) from None
+            # not SystemExit: a thread the constructor started (the simulator's face thread, building the face
+            # and its GL renderer) would still run under the interpreter's teardown (exit 120, 'Exception
+            # ignored in: <stdout>' in a test at load 7)
+            exit_now(0)
         if isinstance(error, errors):
             print(f'{name}: {error}', flush=True)
             rclpy.try_shutdown()
@@ -104,8 +107,10 @@ def exit_now(status=0):
     numba/LLVM and the EGL context took 1.4-2 s to tear down after the simulator had stopped (measured:
     SIGINT -> exit 1.6-2.3 s, of which 0.14 s the node's own stop), which on a loaded machine pushed it past
     launch's 5 s before SIGTERM. Only after a normal end: an exception still unwinds and is printed."""
+    import contextlib
     import os
     import sys
-    sys.stdout.flush()
-    sys.stderr.flush()
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()
     os._exit(status)
