@@ -7,7 +7,10 @@ face/image is rendered at the simulator's frame_rate_hz (25, simulation time) wi
 latest activation it applied, so its rate is capped at 25/s; distinct source stamps among the
 renders say how many input frames reached the face. Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
 video_source stamps with its wall clock). The probe runs in its own process and also costs CPU.
-Usage: python benchmarks/graph.py [--json] [--seconds 20] [--transfer-frames 150] [--mode processes]
+Each graph run also reads the renders of the window back (our extractor) and gives the Pearson r of the
+source's AU12 and the render's, frame by frame. `--load N` runs N busy processes (one core each) beside the
+graph, from its start: how it behaves on a loaded laptop.
+Usage: python benchmarks/graph.py [--json] [--seconds 20] [--transfer-frames 150] [--mode processes] [--load N]
 """
 import argparse
 import json
@@ -74,6 +77,8 @@ class Probe:
         self.clock = []
         self.first_render = None
         self.first_source_render = None   # first face/image showing a camera frame (stamped with its wall time)
+        self.source_au12 = {}   # source stamp -> AU12 of face/action_units (frames with a face), in the window
+        self.renders = {}       # source stamp -> face/image, in the window (read back afterwards: AU12 r)
         from rosgraph_msgs.msg import Clock
         self.node.create_subscription(Clock, '/clock', self._on_clock, 10)
         # raw: the probe only counts camera frames, it does not pay for deserializing 640x480 images
@@ -99,6 +104,10 @@ class Probe:
                     self.counts[topic] += 1
                     stamp = stamps.to_seconds(msg.header.stamp)
                     self.stage_latencies.setdefault(topic, []).append(received - stamp)
+                    if topic == 'face/action_units':
+                        values = dict(zip(msg.name, msg.position))
+                        if values.get('success', 0.0) > 0.5:
+                            self.source_au12[stamps.to_nanoseconds(msg.header.stamp)] = values['AU12']
         return callback
 
     def _on_render(self, msg):
@@ -116,6 +125,7 @@ class Probe:
                     return
                 self.latencies.append(received - stamp)
                 self.render_stamps.add(stamp)
+                self.renders[stamps.to_nanoseconds(msg.header.stamp)] = msg
 
     def _on_clock(self, msg):
         with self.lock:
@@ -155,6 +165,32 @@ def process_cpu_seconds(root_pid):
             name = program[1] if program[0].startswith('python') and len(program) > 1 else program[0]
             found[name] = found.get(name, 0.0) + (int(fields[11]) + int(fields[12])) / ticks
     return found
+
+
+def au12_following(probe):
+    """Pearson r of the source's AU12 and the AU12 re-read from the render of that source frame (our
+    extractor, IMAGE mode, the mapping the network's training renders were read with), over the window."""
+    import numpy as np
+    from face_controller.face_pipeline import label_mapping
+    from face_perception.extractor import AUExtractor
+    from neuroface.ros_messages import image_to_rgb
+    pairs = []
+    with AUExtractor(running_mode='image', mapping=label_mapping()) as extractor:
+        for key, msg in sorted(probe.renders.items()):
+            if key in probe.source_au12:
+                result = extractor.extract(image_to_rgb(msg))
+                if result.success:
+                    pairs.append((probe.source_au12[key], result.aus['AU12']))
+    pairs = np.array(pairs).reshape(-1, 2)
+    ok = len(pairs) >= 10 and pairs[:, 0].std() > 0 and pairs[:, 1].std() > 0
+    return {'au12_r_source_vs_render': round(float(np.corrcoef(pairs.T)[0, 1]), 3) if ok else None,
+            'au12_pairs': int(len(pairs))}
+
+
+def busy_processes(count):
+    """`count` processes that spin one core each (a loaded laptop), at the default priority."""
+    return [subprocess.Popen([sys.executable, '-c', 'while True: pass'], start_new_session=True)
+            for _ in range(count)]
 
 
 def run_graph(video, processes, seconds, warmup, log_path):
@@ -205,6 +241,7 @@ def run_graph(video, processes, seconds, warmup, log_path):
         }
         if graph.poll() is not None:
             result['error'] = f'neuroface graph exited {graph.returncode} during the window'
+        result.update(au12_following(probe))
         return result
     finally:
         probe.close()
@@ -247,7 +284,11 @@ def main():
     parser.add_argument('--skip', choices=['graph', 'transfer'], action='append', default=[])
     parser.add_argument('--mode', choices=['both', 'processes', 'one-process'], default='both',
                         help='which graph mode(s) to measure (default both)')
+    parser.add_argument('--load', type=int, default=0,
+                        help='busy processes (one core each) running beside the graph, start-up included (default 0)')
     args = parser.parse_args()
+    if args.load < 0:
+        parser.error(f'--load must be 0 or more, got {args.load}')
 
     if os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') != 'LOCALHOST':
         os.execv(str(REPO / 'tools' / 'ros-isolated'),
@@ -266,14 +307,21 @@ def main():
             modes = {'both': (False, True), 'processes': (True,), 'one-process': (False,)}[args.mode]
             for processes in modes:
                 log_path = folder / f'graph-{"processes" if processes else "composed"}.log'
+                load = busy_processes(args.load)
                 try:
-                    result['graph'].append(run_graph(video, processes, args.seconds, args.warmup, log_path))
+                    result['graph'].append(dict(run_graph(video, processes, args.seconds, args.warmup, log_path),
+                                                busy_processes=args.load))
                 except RuntimeError as error:
                     result['graph'].append({'mode': 'processes' if processes else 'one process', 'error': str(error),
-                                            'log_tail': log_path.read_text()[-1500:]})
+                                            'log_tail': log_path.read_text()[-1500:], 'busy_processes': args.load})
+                finally:
+                    for busy in load:
+                        busy.kill()
+                        busy.wait()
         if 'transfer' not in args.skip:
             result['transfer'] = run_transfer(video, args.transfer_frames, folder)
-        result['targets'] = {'graph_frames_per_s': '>= 25', 'latency_ms': '<= 100', 'transfer_frames_per_s': '>= 15'}
+        result['targets'] = {'graph_frames_per_s': '>= 25', 'latency_ms': '<= 100', 'transfer_frames_per_s': '>= 15',
+                             'with_load_2': 'frames_per_s >= 12, au12_r_source_vs_render >= 0.5 (issue 20)'}
         print(json.dumps(result) if args.json else json.dumps(result, indent=2))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
