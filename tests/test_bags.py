@@ -161,7 +161,9 @@ def _replay_raw(bags, node_processes, ros_node, storage, **params):
 def test_replaying_twice_gives_identical_messages_and_clock(bags, node_processes, ros_node):
     from face_perception.bags import raw_messages
     in_bag = [raw for _, _, _, raw in raw_messages(bags['sqlite3'])]
-    first, clock = _replay_raw(bags, node_processes, ros_node, 'sqlite3', rate=3.0, publish_clock=True)
+    # /clock at 40 Hz of bag time: at rate 3 that is a 120 Hz wall-clock timer, which a slow machine does not keep
+    # (clean-clone CI, 20 Dec: 102 of the 129 ticks); at rate 1 it is 40 Hz
+    first, clock = _replay_raw(bags, node_processes, ros_node, 'sqlite3', rate=1.0, publish_clock=True)
     second, _ = _replay_raw(bags, node_processes, ros_node, 'sqlite3', rate=3.0)
     assert len(first) == FRAMES and first == second == in_bag
     # /clock: the bag's time, increasing, from the first to the last frame's stamp
