@@ -73,12 +73,16 @@ class ReflexController:
         self.command_time = time
         self.max_lead = period if self.extrapolate else 0.0
 
+    def lead(self, time):
+        """How far past the latest command the set-points are extrapolated at `time` (s, at most one period)."""
+        return min(max(time - self.command_time, 0.0), self.max_lead)
+
     def update(self, time, period):
         """One reflex step; returns the activation vector (a view, updated in place)."""
         if self.state != 'active':
             self.activation[:] = 0.0
             return self.activation
-        lead = min(max(time - self.command_time, 0.0), self.max_lead)
+        lead = self.lead(time)
         reflex_activation(self.feedforward, self.strain, self.strain_rate, self.strain_setpoint,
                           self.strain_rate_setpoint, self.kp, self.kd, lead, self.activation)
         return self.activation

@@ -89,8 +89,7 @@ class NeckSimulation:
             for _ in range(chunk):
                 mj.mj_step1(m, d)
                 if reflex_update is None:
-                    lead = min(max(d.time - reflex.command_time, 0.0), reflex.max_lead)
-                    sense_reflex_actuate(site_xpos, xipos, xfrc, muscles._first, muscles._inv_dt, lead,
+                    sense_reflex_actuate(site_xpos, xipos, xfrc, muscles._first, muscles._inv_dt, reflex.lead(d.time),
                                          muscles.site_ids, muscles.site_body, muscles.start, muscles.hill,
                                          muscles.state, reflex.command, reflex.gains, reflex.activation)
                     muscles._first = False
