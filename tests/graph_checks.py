@@ -7,12 +7,18 @@ import numpy as np
 
 GRAPH_NODES = ('au_extractor', 'expression_controller', 'voluntary_controller', 'simulator')
 INPUT_FPS = 10.0
-NO_FACE_AT, NO_FACE_FRAMES = 100, 20  # 2 s without a face in the middle of the input
+NO_FACE_AT, NO_FACE_FRAMES = 100, 20  # 2 s without a face in the middle of the clip
+# The tests kill au_extractor 5 s into the input and its restart (MediaPipe's start) takes 4-8 s, during which no
+# AUs arrive. The input opens with the clip's first LEAD_IN_FRAMES once more, so that the gap falls in the lead-in
+# and the AU checks see the whole clip: with the gap in the clip's crying part, the source AU12 kept hardly any
+# low frames and its r over the rest swung 0.28-0.56 between runs of the same graph (session 12).
+LEAD_IN_FRAMES = 100
 
 
 def build_input_video(path, face_video, no_face_image, step=3):
-    """WolfgangLanger (crying, then laughing, head turning) every `step`-th frame at 10 fps,
-    with a 2 s stretch of a landscape (no face) spliced in. Returns the frame count."""
+    """WolfgangLanger (crying, then laughing, head turning) every `step`-th frame at 10 fps, after a lead-in of
+    its first LEAD_IN_FRAMES of these, with a 2 s stretch of a landscape (no face) spliced into the clip.
+    Returns the frame count."""
     import cv2
     capture = cv2.VideoCapture(str(face_video))
     frames = []
@@ -28,6 +34,7 @@ def build_input_video(path, face_video, no_face_image, step=3):
     height, width = frames[0].shape[:2]
     landscape = cv2.resize(cv2.imread(str(no_face_image)), (width, height))
     frames[NO_FACE_AT:NO_FACE_AT] = [landscape] * NO_FACE_FRAMES
+    frames = frames[:LEAD_IN_FRAMES] + frames
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*'mp4v'), INPUT_FPS, (width, height))
     for frame in frames:
         writer.write(frame)
@@ -129,9 +136,9 @@ def yaw_pairs(recorder, rendered):
 # the launch_testing versions only assert that the list is empty.
 
 # The input (crying, then laughing) moves AU06, AU12 and AU25 over 0-3; its jaw barely moves (our
-# AU26 stays within 0.48-0.60 on it), so AU26 would measure noise. Measured with the shipped network
-# over two live runs: AU12 r = 0.67-0.68, AU25 0.72-0.77, AU06 0.41-0.42 (too close to the limit
-# to assert without flaking; the offline demo gives AU06 0.83).
+# AU26 stays within 0.48-0.60 on it), so AU26 would measure noise. Measured with the shipped network and
+# the full head, three live runs of tests/test_graph.py's scenario with the lead-in (199-214 frames paired):
+# AU12 r = 0.68-0.70, AU25 0.79, AU06 0.14-0.24 (not asserted; the offline demo gives AU06 0.83).
 CORRELATED_AUS = ('AU12', 'AU25')
 MIN_AU_CORRELATION = 0.4
 MIN_YAW_CORRELATION = 0.5
