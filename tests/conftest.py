@@ -64,18 +64,36 @@ class NodeProcesses:
                 process.wait()
         return process.returncode
 
-    def stop_all(self):
+    def stop_all(self, grace_s=3.0):
+        """Stop every process; return what stayed in their process groups after `grace_s` (each as
+        'pgid: ps lines'), killed. The grace: a child that got the same SIGINT can still be exiting, or
+        waiting to be reaped by init, in the moment its parent has gone."""
         for process in self.processes:
             self.stop(process)
+        deadline = time.monotonic() + grace_s
+        groups = {process.pid for process in self.processes}
+        while groups and time.monotonic() < deadline:
+            groups = {pgid for pgid in groups if _group_exists(pgid)}
+            if groups:
+                time.sleep(0.1)
         leftovers = []
-        for process in self.processes:
+        for pgid in sorted(groups):
+            listing = subprocess.run(['ps', '-o', 'pid,ppid,stat,etime,args', '-g', str(pgid)],
+                                     capture_output=True, text=True).stdout.strip()
+            leftovers.append(f'{pgid}: {listing}')
             try:
-                os.killpg(process.pid, 0)
-                leftovers.append(process.pid)
-                os.killpg(process.pid, signal.SIGKILL)
+                os.killpg(pgid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
         return leftovers
+
+
+def _group_exists(pgid):
+    try:
+        os.killpg(pgid, 0)
+        return True
+    except ProcessLookupError:
+        return False
 
 
 @pytest.fixture
