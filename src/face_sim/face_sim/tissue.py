@@ -7,7 +7,7 @@ video frame warm-started from the last; `FaceModel.settle(a)` iterates to equili
 """
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import splu
+from cholespy import CholeskySolverD, MatrixType
 
 from .anti_inversion import anti_invert, node_limit_ratio, prism_fix
 from .constraints import enforce_constraints
@@ -20,6 +20,23 @@ from .tissue_forces import membrane_rhs, muscle_rhs, spring_rhs, volume_rhs
 def load_tissue_config():
     from neuroface.paths import load_config
     return load_config('face/tissue.yaml')
+
+
+class _CholeskySolve:
+    """The global step's constant SPD system, factored once (CHOLMOD through cholespy). Solving the three
+    right-hand sides takes .26-.57 the time of scipy's SuperLU on the same matrix (.8-2.0 against 3.1-3.5 ms
+    on one core, session 12); with SuperLU the solve was half of the tissue step."""
+
+    def __init__(self, matrix):
+        coo = matrix.tocoo()
+        self.n = matrix.shape[0]
+        self._solver = CholeskySolverD(self.n, coo.row.astype(np.int32), coo.col.astype(np.int32),
+                                       coo.data.astype(np.float64), MatrixType.COO)
+
+    def solve(self, rhs):
+        x = np.empty((self.n, 3))
+        self._solver.solve(np.ascontiguousarray(rhs, dtype=np.float64), x)
+        return x
 
 
 def _smoothstep(t):
@@ -288,7 +305,7 @@ class FaceModel:
         self.rest_2d_inv = np.linalg.inv(dm)
         matrix = sp.csc_matrix((vals, (rows, cols)), shape=(nf, nf))
         self.matrix = matrix
-        self.lu = splu(matrix, permc_spec='MMD_AT_PLUS_A', options=dict(SymmetricMode=True))
+        self.solver = _CholeskySolve(matrix)
 
     def _build_jaw(self, jaw):
         rest = self.surface.vertices
@@ -353,7 +370,7 @@ class FaceModel:
             muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
                         m.nodes, m.weights, self.muscle_layer_share, n, rhs)
             volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
-            x_new = self.lu.solve(rhs)
+            x_new = self.solver.solve(rhs)
             if k >= 1:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
