@@ -223,21 +223,30 @@ class FaceModel:
         self.blink_angle = np.concatenate(angles)
         self.blink_gain = float(eyes['blink_gain'])
 
-    def _apply_blink(self, x, activation):
-        """Blend the upper-lid nodes (all three layers) toward their lid-closed positions for the
-        pretarsal activation a: turned by a * angle, blended in with min(1, gain * a)."""
+    def _blink_targets(self, activation):
+        """The upper-lid nodes' (all three layers) lid-closed positions for the pretarsal activation a, turned
+        by a * angle, and their blend min(1, gain * a): [(nodes, blend, targets)], empty when no lid closes.
+        The same for every iteration of a frame: made once per `_iterate`."""
         a = activation[self.blink_muscles][self.blink_eye]
         if not np.any(a > 0):
-            return
+            return []
         n = self.n_surface
         phi = a * self.blink_angle
         co, si = np.cos(phi), np.sin(phi)
         blend = np.minimum(1.0, self.blink_gain * a)[:, None]
         c = self.eye_centres[self.blink_eye]
+        targets = []
         for layer in range(3):
             v = layer * n + self.blink_nodes
             rel = self.rest[v] - c
             target = np.column_stack([rel[:, 0], co * rel[:, 1] - si * rel[:, 2], si * rel[:, 1] + co * rel[:, 2]]) + c
+            targets.append((v, blend, target))
+        return targets
+
+    @staticmethod
+    def _apply_blink(x, targets):
+        """Blend the upper-lid nodes toward their lid-closed positions (`_blink_targets`)."""
+        for v, blend, target in targets:
             x[v] += blend * (target - x[v])
 
     def _build_springs(self, k):
@@ -360,6 +369,7 @@ class FaceModel:
         previous = self.x
         omega = 1.0
         change = 0.0
+        blink = self._blink_targets(activation)
         for k in range(iterations):
             x_all[:self.n_free] = self.x
             rhs = np.zeros((self.n_free, 3))
@@ -374,7 +384,7 @@ class FaceModel:
             if k >= 1:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
-            self._apply_blink(x_new, activation)
+            self._apply_blink(x_new, blink)
             enforce_constraints(x_new, self.skull, self.skull_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, self.sphere_eye, n)
             # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
