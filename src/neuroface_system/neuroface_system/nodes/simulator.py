@@ -7,9 +7,10 @@ moves the skin to the latest `face/muscle_activations`, renders it posed by the 
 `face/image` (stamped with the source frame the activations came from) and, at `mesh_rate_hz`, the
 skin as a TRIANGLE_LIST marker. At `skeleton_rate_hz` the physics thread also publishes `/neck/markers`,
 a MarkerArray with C7..C1 and the skull posed by the joint state it has just published (same stamp,
-frame `frame_id`; the geometry is neck_controller.skeleton). The face solve's numba kernels release the GIL, so the two threads use two
-cores; when the face thread falls behind, it merges frame slots (one render, their solver iterations)
-and the physics stays in real time.
+frame `frame_id`; the geometry is neck_controller.skeleton). Both markers are built only while something
+subscribes to them. The face solve's numba kernels release the GIL (its sparse solve does not), so the two
+threads use more than one core; when the face thread falls behind, it merges frame slots (one render,
+their solver iterations) and the physics stays in real time.
 """
 import threading
 import time
@@ -167,7 +168,8 @@ class Simulator(Node):
             self.joint_publisher.publish(named_vector(names, position, stamp, velocity))
             if self.skeleton_rate > 0 and self.sim.time + 1e-9 >= next_skeleton:
                 next_skeleton = self.sim.time + 1.0 / self.skeleton_rate
-                self.skeleton_publisher.publish(self.skeleton_markers(stamp, names, position))
+                if self.skeleton_publisher.get_subscription_count() > 0:   # built only for a listener (RViz)
+                    self.skeleton_publisher.publish(self.skeleton_markers(stamp, names, position))
             with self.tick:
                 self.sim_time = self.sim.time
                 self.head_rotation = self.sim.head_rotation()
@@ -197,7 +199,9 @@ class Simulator(Node):
             self.frames_rendered += 1
             if self.mesh_rate > 0 and sim_time + 1e-9 >= next_mesh:
                 next_mesh = sim_time + 1.0 / self.mesh_rate
-                self.marker_publisher.publish(self.mesh_marker(stamp, head_rotation))
+                # 10k triangle points take ~13 ms of the face thread (GIL held) to build: only for a listener
+                if self.marker_publisher.get_subscription_count() > 0:
+                    self.marker_publisher.publish(self.mesh_marker(stamp, head_rotation))
 
     def skeleton_markers(self, stamp, names, position):
         """C7..C1 (cylinders) and the skull (an ellipsoid), one marker each (ns 'neck', id in base-up order)."""
