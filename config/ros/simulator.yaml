@@ -8,7 +8,7 @@ simulator:
     real_time_factor: 1.0    # pace simulation to the wall clock; 0 = as fast as possible
     render_size: 256         # px, square
     mesh_rate_hz: 2.0        # face/mesh marker rate (built only while something subscribes); 0 = off
-    skeleton_rate_hz: 10.0   # /neck/markers (C7..C1 + skull, MarkerArray), simulation time (only while subscribed); 0 = off
+    skeleton_rate_hz: 10.0   # /neck/markers (C7..C1 + skull), simulation time (only while subscribed); 0 = off
     frame_id: head
     max_sim_time: 0.0        # stop after this much simulation time (s); 0 = never
 reflex_controller:
