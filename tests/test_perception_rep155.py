@@ -137,8 +137,12 @@ def test_rosbag_of_rep155_output_replays_to_the_same_messages(node_processes, ro
                                  '--topics', *topics, '--duration', '40'], preexec_fn=default_sigint,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
-        # the recorder subscribes to f0001's topics once they exist, a few frames into the video: the
-        # replay at half speed keeps that loss small
+        # the replay waits for the extractor; the video starts once the recorder hears the tracked list too
+        # (on a loaded machine the recorder came up 3 s after the extractor: CI recorded 31 of 72 frames)
+        assert ros_node.spin_until(lambda: ros_node.count_subscribers('/humans/faces/tracked') >= 1, timeout=60), \
+            'the recorder did not subscribe to /humans/faces/tracked'
+        # it subscribes to f0001's topics once they exist, a few frames into the video: the replay at half
+        # speed keeps that loss small
         replay = node_processes.start('bag_replay', params={'bag': video_bag, 'reliability': 'reliable',
                                                              'wait_for_subscribers': 1, 'start_delay': 0.5,
                                                              'rate': 0.5, 'shutdown_on_end': True})

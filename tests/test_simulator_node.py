@@ -18,7 +18,8 @@ def test_one_frame_per_slot(node_processes, ros_node, real_time_factor):
     frames = []
     ros_node.create_subscription(Image, 'face/image', frames.append, 100)
     process = node_processes.start('simulator', params={'real_time_factor': real_time_factor, 'max_sim_time': 4.0,
-                                                        'frame_rate_hz': 25.0, 'mesh_rate_hz': 0.0})
+                                                        'frame_rate_hz': 25.0, 'mesh_rate_hz': 0.0,
+                                                        'wait_for_subscribers': 1})
     assert ros_node.spin_until(lambda: process.poll() is not None, timeout=90), 'simulator did not stop at max_sim_time'
     ros_node.spin_until(lambda: False, timeout=1.0)  # the last frames in flight
     assert process.returncode == 0, node_processes.log(process)[-2000:]

@@ -11,6 +11,7 @@ simulator:
     skeleton_rate_hz: 10.0   # /neck/markers (C7..C1 + skull), simulation time (only while subscribed); 0 = off
     frame_id: head
     max_sim_time: 0.0        # stop after this much simulation time (s); 0 = never
+    wait_for_subscribers: 0  # start simulation time once face/image has this many subscribers; 0 = at once
 reflex_controller:
   ros__parameters:
     # kp, kd: the reflex gains default to config/neck/controller.yaml's (reflex: kp, kd), which the offline

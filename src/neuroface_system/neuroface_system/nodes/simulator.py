@@ -38,9 +38,10 @@ class Simulator(Node):
     def __init__(self):
         super().__init__('simulator')
         # defaults: config/ros/simulator.yaml (face solve + render rate and physics chunk in simulation time,
-        # wall-clock pacing, render size, RViz marker rates, marker frame, stop time)
+        # wall-clock pacing, render size, RViz marker rates, marker frame, stop time, subscribers to wait for)
         ros_lifecycle.declare_defaults(self, 'frame_rate_hz', 'chunk_s', 'real_time_factor', 'render_size',
-                                       'mesh_rate_hz', 'skeleton_rate_hz', 'frame_id', 'max_sim_time')
+                                       'mesh_rate_hz', 'skeleton_rate_hz', 'frame_id', 'max_sim_time',
+                                       'wait_for_subscribers')
         self.frame_rate = self._positive('frame_rate_hz')
         self.chunk = self._positive('chunk_s')
         self.real_time_factor = self.get_parameter('real_time_factor').value
@@ -55,6 +56,9 @@ class Simulator(Node):
             raise ValueError(f'parameter skeleton_rate_hz must be >= 0, got {self.skeleton_rate}')
         self.frame_id = self.get_parameter('frame_id').value
         self.max_sim_time = self.get_parameter('max_sim_time').value
+        self.wait_for_subscribers = int(self.get_parameter('wait_for_subscribers').value)
+        if self.wait_for_subscribers < 0:
+            raise ValueError(f'parameter wait_for_subscribers must be >= 0, got {self.wait_for_subscribers}')
 
         # The GL context belongs to the thread that creates it: the face thread builds the face model and its
         # renderer (while this thread builds the neck: the GL driver's and MuJoCo's compiles overlap), then
@@ -147,6 +151,10 @@ class Simulator(Node):
             self.get_logger().warn(f'face/muscle_activations rejected: {error}', throttle_duration_sec=2.0)
 
     def physics_loop(self):
+        # simulation time starts once face/image has its listeners: frames made before DDS has matched them
+        # would be lost (a lockstep run makes 20 of them in the second that discovery can take)
+        while self.running and self.image_publisher.get_subscription_count() < self.wait_for_subscribers:
+            time.sleep(0.02)
         start_wall = time.monotonic()
         next_skeleton = 0.0
         while self.running and rclpy.ok():
