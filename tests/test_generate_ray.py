@@ -1,5 +1,6 @@
 """`neuroface generate` on Ray: the same data set, array for array, from one worker, from a two-node
 local cluster (a head and a second node, both on 127.0.0.1) and from a run whose worker was killed."""
+import collections
 import hashlib
 import json
 import os
@@ -28,8 +29,32 @@ def chunk_digests(folder):
     return digests
 
 
+def differences(folder, reference):
+    """Where two data sets differ, for a failure message: per chunk and array, the largest |difference|."""
+    found = {}
+    for path in sorted((Path(reference) / 'chunks').glob('chunk_*[0-9].npz')):
+        other = Path(folder) / 'chunks' / path.name
+        if not other.exists():
+            found[path.name] = 'missing'
+            continue
+        with np.load(path) as a, np.load(other) as b:
+            for name in sorted(a.files):
+                x, y = a[name], b[name]
+                if x.shape != y.shape:
+                    found[f'{path.name}:{name}'] = f'shape {y.shape} vs {x.shape}'
+                elif x.dtype.kind in 'fc' and not np.array_equal(x, y):
+                    rows = np.flatnonzero((x != y).reshape(len(x), -1).any(axis=1))
+                    found[f'{path.name}:{name}'] = f'max |diff| {np.abs(x - y).max():.3g} in rows {rows.tolist()[:10]}'
+                elif not np.array_equal(x, y):
+                    found[f'{path.name}:{name}'] = 'differs'
+    return found
+
+
 def generate_command(folder, *options):
     return [str(BIN / 'neuroface'), 'generate', str(folder), '--count', str(COUNT), '--size', str(SIZE), *options]
+
+
+Reference = collections.namedtuple('Reference', 'folder digests')
 
 
 @pytest.fixture(scope='module')
@@ -43,7 +68,7 @@ def one_worker(tmp_path_factory):
     assert done.returncode == 0, done.stderr[-3000:]
     summary = json.loads(done.stdout.strip().splitlines()[-1])
     assert summary['samples'] == COUNT and summary['workers'] == 1
-    return chunk_digests(folder)
+    return Reference(folder, chunk_digests(folder))
 
 
 def free_port():
@@ -113,7 +138,7 @@ def test_a_two_node_cluster_makes_the_one_worker_data_set(tmp_path, one_worker, 
         assert done.returncode == 0, done.stderr[-3000:]
         summary = json.loads(done.stdout.strip().splitlines()[-1])
         assert summary['workers'] == 2 and summary['samples'] == COUNT and summary['chunks_generated_now'] == 2
-        assert chunk_digests(tmp_path / 'ds') == one_worker
+        assert chunk_digests(tmp_path / 'ds') == one_worker.digests, differences(tmp_path / 'ds', one_worker.folder)
     finally:
         nodes.stop_all()
         shutil.rmtree(ray_dir, ignore_errors=True)
@@ -156,5 +181,5 @@ def test_a_killed_worker_s_chunk_is_made_again_and_once(tmp_path, one_worker, ra
     assert run.returncode == 0, stderr[-3000:]
     summary = json.loads(stdout.strip().splitlines()[-1])
     assert summary['samples'] == COUNT and summary['chunks_generated_now'] == 2 and summary['workers_lost'] == 1
-    assert chunk_digests(folder) == one_worker
+    assert chunk_digests(folder) == one_worker.digests, differences(folder, one_worker.folder)
     assert not list((folder / 'chunks').glob('*.part.npz'))
