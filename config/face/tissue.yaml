@@ -1,6 +1,15 @@
 # Layered skin (Lee, Terzopoulos & Waters 1995) over the canonical face mesh; lengths in cm.
 mesh:
   subdivisions: 1          # 468 -> 1790 surface nodes; 3 layers -> 5370 free nodes (16110 DOF)
+rest_face:                 # the canonical mesh relaxed before the tissue is built (face_sim/rest_face.py)
+  brow_drop_cm: 0.3          # brows down (OpenFace, neutral render: AU02 1.71 -> .60, session 13)
+  brow_falloff_cm: 1.2       # Gaussian width of the drop around the brow line
+  brow_lid_clearance_cm: 0.35  # no drop up to this far above the upper lid margins ...
+  brow_fade_cm: 0.8          # ... full drop this much higher
+  close_lips: true           # the inner lip contours meet (neutral AU25 1.04 -> .41; the canonical gap is .55 cm)
+  lip_gap_cm: 0.04           # what is left between them
+  lip_falloff_cm: 0.9        # the lips move as a whole within this distance of the inner contour ...
+  lip_corner_fade_cm: 0.8    # ... and less within this of the corners (with no fade the open jaw turns 6 triangles over there)
 layers:                    # depth of each layer below the epidermis, measured along the rest normal
   dermal_fatty_depth: 0.15
   fascia_depth: 0.45

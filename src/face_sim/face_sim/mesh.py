@@ -115,17 +115,26 @@ class FaceSurface:
     normals: np.ndarray     # N x 3 outward
     boundary: np.ndarray    # indices of vertices on the eye, mouth and face-oval boundaries
     coarse_triangles: np.ndarray  # the canonical mesh's open triangles: subdivision keeps vertex indices
+    canonical: np.ndarray = None  # N x 3, the same surface before the rest face was relaxed (lips apart)
 
 
-def build_surface(subdivisions=1, bundle_path=None):
-    vertices, uv, triangles = load_canonical_mesh(bundle_path)
+def build_surface(subdivisions=1, bundle_path=None, rest_face=None):
+    """The subdivided, opened surface; `rest_face` (config `rest_face`) relaxes the canonical face first."""
+    canonical, uv, triangles = load_canonical_mesh(bundle_path)
+    vertices = canonical
+    if rest_face is not None:
+        from .rest_face import relax
+        vertices = relax(canonical, rest_face)
     triangles = triangles[~hole_triangles(triangles)]
     coarse = triangles
     for _ in range(subdivisions):
         n = len(vertices)
-        vertices, uv, triangles, _ = subdivide(vertices, uv, triangles)
-        vertices = smooth_subdivided(vertices, triangles, n)
+        vertices, new_uv, new_triangles, _ = subdivide(vertices, uv, triangles)
+        vertices = smooth_subdivided(vertices, new_triangles, n)
+        canonical, _, _, _ = subdivide(canonical, uv, triangles)
+        canonical = smooth_subdivided(canonical, new_triangles, n)
+        uv, triangles = new_uv, new_triangles
     edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
     boundary = np.unique(unique[counts == 1])
-    return FaceSurface(vertices, uv, triangles, vertex_normals(vertices, triangles), boundary, coarse)
+    return FaceSurface(vertices, uv, triangles, vertex_normals(vertices, triangles), boundary, coarse, canonical)

@@ -60,7 +60,7 @@ class FaceModel:
     def __init__(self, tissue_config=None, muscle_config=None, bundle_path=None):
         cfg = tissue_config or load_tissue_config()
         self.config = cfg
-        surface = build_surface(cfg['mesh']['subdivisions'], bundle_path)
+        surface = build_surface(cfg['mesh']['subdivisions'], bundle_path, cfg['rest_face'])
         self.surface = surface
         self.triangles = surface.triangles
         n = len(surface.vertices)
@@ -322,10 +322,12 @@ class FaceModel:
         line = jaw['mouth_line_y'] + jaw['ramus_slope'] * np.maximum(np.abs(x) - jaw['ramus_start_x'], 0.0)
         w = _smoothstep((line - y) / jaw['band_cm'] + 0.5)
         near_mouth = self.lip_weight > 0.5
-        mouth_y = rest[[13, 14]].mean(axis=0)[1]
-        # lips: split at the mouth line, the split softening toward the corners where the lips join
+        # lips: split at the mouth line, the split softening toward the corners where the lips join; on the
+        # canonical face, whose lips are apart (at rest they meet, and the split would cross both of them)
+        canonical_y = self.surface.canonical[:, 1]
+        mouth_y = canonical_y[[13, 14]].mean()
         soft = 0.12 + 0.6 * np.clip(np.abs(x) / 2.5, 0, 1) ** 4
-        w = np.where(near_mouth & (np.abs(x) < 2.6), _smoothstep((mouth_y - y) / soft + 0.5), w)
+        w = np.where(near_mouth & (np.abs(x) < 2.6), _smoothstep((mouth_y - canonical_y) / soft + 0.5), w)
         w[LOWER_INNER_LIP] = 1.0
         w[UPPER_INNER_LIP] = 0.0
         self.jaw_weight = w
