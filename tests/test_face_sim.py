@@ -95,6 +95,23 @@ def test_no_inverted_elements(model):
         assert model.inverted_elements() == 0
 
 
+def test_lips_meet_at_rest_and_do_not_pass_through_each_other(model):
+    """The rest face's lips are closed (config rest_face); pressed together by the mentalis and the orbicularis
+    oris (without contact the lower lip rose .25 / .49 / .58 cm past the upper), the state keeps them the
+    contact gap apart and the surface shown at most 1 mm past each other."""
+    model.reset()
+    model.settle(neutral_activation())
+    assert 0.0 <= model.skin[13, 1] - model.skin[14, 1] < 0.1, 'lips parted at rest'
+    upper, lower = model.lip_pairs.T
+    for pressed in ({'mentalis': 1.0}, {'orbicularis_oris_peripheralis': 1.0},
+                    {'mentalis': 1.0, 'orbicularis_oris_peripheralis': 1.0}):
+        model.reset()
+        model.settle(activation_from_dict(pressed))
+        assert np.min(model.x[upper, 1] - model.x[lower, 1]) >= model.lip_contact_gap - 1e-9, pressed
+        assert np.min(model.skin[upper, 1] - model.skin[lower, 1]) > -0.1, pressed
+        assert model.inverted_elements() == 0, pressed
+
+
 def test_no_inverted_elements_all_one(model):
     model.reset()
     model.settle(np.ones(len(ACTUATOR_NAMES)))

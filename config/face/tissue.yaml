@@ -9,6 +9,8 @@ rest_face:                 # the canonical mesh relaxed before the tissue is bui
   close_lips: true           # the inner lip contours meet (neutral AU25 1.04 -> .41; the canonical gap is .55 cm)
   lip_gap_cm: 0.04           # what is left between them
   lip_falloff_cm: 0.9        # the lips move as a whole within this distance of the inner contour ...
+  lip_contact_gap_cm: 0.02   # the closed lips are kept this far apart (mentalis 1 pushed the lower lip .25 cm
+                             # past the upper, orbicularis oris peripheralis .49 cm, with no contact)
   lip_corner_fade_cm: 0.8    # ... and less within this of the corners (with no fade the open jaw turns 6 triangles over there)
 layers:                    # depth of each layer below the epidermis, measured along the rest normal
   dermal_fatty_depth: 0.15

@@ -96,6 +96,7 @@ class FaceModel:
                 wanted = self.eye_radius + self._eye_limits['gap'] * (3 - layer) / 3.0
                 self.eye_constraint_radius[layer, own] = np.minimum(wanted, dist - 0.005)
         self._build_lid_closure(cfg['eyes'])
+        self._build_lip_contact(cfg['rest_face'])
         self.prisms = self.triangles.astype(np.int64)
         self.rest_volume = self._prism_volumes(self.rest)
         typical = np.median(np.abs(self.rest_volume))
@@ -242,6 +243,35 @@ class FaceModel:
             target = np.column_stack([rel[:, 0], co * rel[:, 1] - si * rel[:, 2], si * rel[:, 1] + co * rel[:, 2]]) + c
             targets.append((v, blend, target))
         return targets
+
+    def _build_lip_contact(self, cfg):
+        """Pairs of facing nodes on the upper and lower inner lip contours (the mouth's boundary, away from the
+        corners): the closed lips must not pass through each other when the mentalis or the orbicularis oris
+        press them together."""
+        surface, n = self.surface, self.n_surface
+        canonical = surface.canonical
+        lips = canonical[INNER_LIPS]
+        near = np.linalg.norm(canonical[surface.boundary, None, :] - lips[None], axis=2).min(axis=1) < 0.45
+        contour = surface.boundary[near & (np.abs(canonical[surface.boundary, 0]) < np.abs(lips[:, 0]).max() - 0.3)]
+        mouth_y = canonical[[13, 14], 1].mean()
+        upper = contour[canonical[contour, 1] > mouth_y]
+        lower = contour[canonical[contour, 1] <= mouth_y]
+        partner = upper[np.argmin(np.abs(canonical[lower, None, 0] - canonical[None, upper, 0]), axis=1)]
+        self.lip_pairs = np.stack([partner, lower], axis=1)          # (upper, lower) surface indices
+        self.lip_contact_gap = float(cfg['lip_contact_gap_cm'])
+
+    def _apply_lip_contact(self, x):
+        """Where a lower-lip node has risen within `lip_contact_gap` of its upper partner (or past it), both
+        move apart vertically by half the overlap, through all three layers."""
+        upper, lower = self.lip_pairs[:, 0], self.lip_pairs[:, 1]
+        overlap = self.lip_contact_gap - (x[upper, 1] - x[lower, 1])
+        hit = overlap > 0
+        if not hit.any():
+            return
+        half = 0.5 * overlap[hit]
+        for offset in (0, self.n_surface, 2 * self.n_surface):
+            np.add.at(x[:, 1], offset + upper[hit], half)
+            np.add.at(x[:, 1], offset + lower[hit], -half)
 
     @staticmethod
     def _apply_blink(x, targets):
@@ -393,6 +423,7 @@ class FaceModel:
             # only the frame's final iterate needs it (the next frame starts from it)
             if project_every or k == iterations - 1:
                 self._project_inversions(x_new)
+            self._apply_lip_contact(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
@@ -467,6 +498,7 @@ class FaceModel:
                                       self.checked_prisms, self.rest_volume, self.shown_min_area_ratio, self.n_surface)
             keep = 1.0 - _smoothstep((ratio - 1.0) / self.shown_carry_band)
             self.shown += (self.shown_carry * np.tile(keep, 3))[:, None] * self._shown_offset
+        self._apply_lip_contact(self.shown)   # the state keeps the contact; here the projection has the last word
         self._project_inversions(self.shown, shown=True)
         self._shown_offset = self.shown - self.x
 
