@@ -248,7 +248,7 @@ class FaceModel:
         """Pairs of facing nodes on the upper and lower inner lip contours (the mouth's boundary, away from the
         corners): the closed lips must not pass through each other when the mentalis or the orbicularis oris
         press them together."""
-        surface, n = self.surface, self.n_surface
+        surface = self.surface
         canonical = surface.canonical
         lips = canonical[INNER_LIPS]
         near = np.linalg.norm(canonical[surface.boundary, None, :] - lips[None], axis=2).min(axis=1) < 0.45
