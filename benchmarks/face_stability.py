@@ -3,7 +3,8 @@ probability 0.3 at a level drawn from U[0, 1] (as in tests/test_face_sim.py's ra
 
 - video mode: `--steps` frames of FaceModel.step (2 iterations a frame), a new random vector every
   frame, each frame checked (`--check-every N`: every Nth);
-- stills: `--settles` random vectors, each settled from rest.
+- stills: `--settles` random vectors, each settled from rest; and each settled again until a round of 20
+  iterations moves no node more than `--converge-cm` (at most `--converge-cap` iterations): how many it took.
 
 With `--sampler`, the draws are the training distribution instead (face_controller's ExpressionSampler:
 the six basic expressions in turn, blends of two and random symmetric pairs).  For each: the share of checked faces with an inverted element (FaceModel.inverted_elements: a flipped
@@ -47,6 +48,10 @@ def main():
     parser.add_argument('--settles', type=int, default=100, help='random vectors settled from rest')
     parser.add_argument('--seed', type=int, default=1)
     parser.add_argument('--sampler', action='store_true', help='draw from the training distribution')
+    parser.add_argument('--converge-cm', type=float, default=0.01,
+                        help='stills are also settled until a round of 20 iterations moves no node more than this '
+                             '(default .01 cm = 0.1 mm); their iterations are reported')
+    parser.add_argument('--converge-cap', type=int, default=2000, help='iteration cap of that settle')
     args = parser.parse_args()
     from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
     from face_sim.tissue import FaceModel
@@ -64,13 +69,21 @@ def main():
         model.step(draw(k), iterations=2)
         if k % args.check_every == 0:
             steps.append((k, *measure(model)))
-    settles = []
+    settles, iterations = [], []
     for k in range(args.settles):
+        activation = draw(k)
         model.reset()
-        model.settle(draw(k))
+        model.settle(activation)
         settles.append((k, *measure(model)))
+        model.reset()
+        model.settle(activation, max_iterations=args.converge_cap, tolerance=args.converge_cm)
+        iterations.append(model.settle_iterations_used)
+    iterations = np.array(iterations)
+    convergence = {'tolerance_cm': args.converge_cm, 'cap': args.converge_cap,
+                   'iterations_median': float(np.median(iterations)), 'iterations_p90': float(np.percentile(iterations, 90)),
+                   'iterations_max': int(iterations.max()), 'stills_at_cap': int((iterations >= args.converge_cap).sum())}
     print(json.dumps({'seed': args.seed, 'draws': 'ExpressionSampler' if args.sampler else 'random',
-                      'video_mode': summarize(steps), 'stills': summarize(settles)}))
+                      'video_mode': summarize(steps), 'stills': dict(summarize(settles), convergence=convergence)}))
 
 
 if __name__ == '__main__':
