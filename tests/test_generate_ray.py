@@ -33,7 +33,8 @@ def chunk_digests(folder):
 
 
 def differences(folder, reference):
-    """Where two data sets differ, for a failure message: per chunk and array, the largest |difference|."""
+    """Where two data sets differ: per 'chunk:array', the largest |difference| and the rows of a float array,
+    else what differs."""
     found = {}
     for path in sorted((Path(reference) / 'chunks').glob('chunk_*[0-9].npz')):
         other = Path(folder) / 'chunks' / path.name
@@ -47,7 +48,7 @@ def differences(folder, reference):
                     found[f'{path.name}:{name}'] = f'shape {y.shape} vs {x.shape}'
                 elif x.dtype.kind in 'fc' and not np.array_equal(x, y):
                     rows = np.flatnonzero((x != y).reshape(len(x), -1).any(axis=1))
-                    found[f'{path.name}:{name}'] = f'max |diff| {np.abs(x - y).max():.3g} in rows {rows.tolist()[:10]}'
+                    found[f'{path.name}:{name}'] = {'max_abs': float(np.abs(x - y).max()), 'rows': rows.tolist()[:10]}
                 elif not np.array_equal(x, y):
                     found[f'{path.name}:{name}'] = 'differs'
     return found
@@ -148,11 +149,8 @@ def test_a_two_node_cluster_makes_the_one_worker_data_set(tmp_path, one_worker, 
         found = differences(tmp_path / 'ds', one_worker.folder)
         drawn = {key: value for key, value in found.items() if key.split(':')[-1] not in ('aus', 'pose')}
         assert not drawn, found
-        for key in found:
-            with np.load(tmp_path / 'ds' / 'chunks' / key.split(':')[0]) as mine, \
-                    np.load(Path(one_worker.folder) / 'chunks' / key.split(':')[0]) as reference:
-                name = key.split(':')[1]
-                assert np.abs(mine[name] - reference[name]).max() <= READ_TOLERANCE[name], found
+        for key, value in found.items():
+            assert isinstance(value, dict) and value['max_abs'] <= READ_TOLERANCE[key.split(':')[1]], found
         if found:
             warnings.warn(f'the 2-node cluster read the renders unlike one worker, within tolerance: {found}')
     finally:
