@@ -5,7 +5,10 @@
 #              toward the attachment (A.6): eps = length ratio along the muscle, omega = distance from
 #              its axis, `width` = zone half-width, `reach` = fall-off beyond the insertion (x length).
 #   sphincter: centre = landmark(s) mean + offset, semi-axes (x, y) of the elliptic zone; nodes are pulled
-#              toward the centre, weighted by the component factors `pull` (x, y, z).
+#              toward the centre, weighted by the component factors `pull` (x, y, z); `spare_lids`: no pull
+#              on the lid region (tissue.yaml eyes.lid_ellipse); `upper_weight`: the weight of the ring's
+#              part above the centre (the orbital orbicularis lifts the cheek in AU06; pulling the brow down
+#              as well, it shut the eye at .5).
 # The activation vector is these muscles in file order, each pair as _L then _R, then jaw_rotation,
 # jaw_slide, jaw_twist.
 muscles:
@@ -22,7 +25,7 @@ muscles:
   - {name: levator_palpebrae_superioris, type: linear, aus: [AU05], attachment: {landmark: 159, offset: [0.0, 0.8, -3.0], depth: 0.0},
      insertion: {landmark: 159, offset: [0.0, 0.0, 0.0]}, width: 1.1, reach: 0.05, force: 1.2}
   - {name: orbicularis_oculi_orbitalis, type: sphincter, aus: [AU06], centre: {landmarks: [33, 133], offset: [0.0, 0.5, 0.0]},
-     semi_axes: [2.6, 2.6], ring: [0.55, 1.3], pull: [0.35, 1.0, 0.2], force: 3.75}
+     semi_axes: [2.6, 2.6], ring: [0.55, 1.3], pull: [0.1, 1.0, 0.3], force: 2.0, spare_lids: true, upper_weight: 0.0}
   - {name: orbicularis_oculi_palpebralis, type: sphincter, aus: [AU07], centre: {landmarks: [33, 133], offset: [0.0, 0.4, 0.0]},
      semi_axes: [1.8, 1.4], ring: [0.2, 0.75], pull: [0.2, 1.0, 0.0], force: 0.6}
   - {name: orbicularis_oculi_pretarsalis, type: sphincter, aus: [AU45], centre: {landmarks: [159, 145], offset: [0.0, -0.06, 0.0]},

@@ -72,7 +72,8 @@ eyes:
   guard_margin_cm: 0.6         # skin nodes within radius + this of an eye centre are kept out of the eyeball
   iris_radius: 0.55
   pupil_radius: 0.22
-  behind_margin: 0.12          # eyeball surface this far behind the lid margins
+  behind_margin: 0.12          # eyeball surface this far behind the lid margins ...
+  behind_every_margin: true    # ... every margin node (false: their mean distance from the opening's centre)
   lid_fold_cm: 0.35            # blink: upper-lid nodes up to this far above the margin turn fully ...
   lid_fade_cm: 0.6             # ... fading to no turn this much higher (the lid fold)
   blink_gain: 3.0              # blink blend = min(1, gain * a): the lid follows its closed path from low a

@@ -76,8 +76,9 @@ class MuscleSet:
     sphincter force: a * force * w_i * pull * (centre - x_i) / semi_axis_y (vanishes at the centre).
     """
 
-    def __init__(self, config, rest_fascia, rest_skin, skin_normals):
+    def __init__(self, config, rest_fascia, rest_skin, skin_normals, lid_weight=None):
         self.config = config
+        lid_weight = np.zeros(len(rest_fascia)) if lid_weight is None else lid_weight
         self.names = muscle_names(config)
         n = len(self.names)
         self.kind = np.zeros(n, dtype=np.int64)          # 0 linear, 1 sphincter
@@ -123,6 +124,9 @@ class MuscleSet:
                     w = np.where(d < lo, np.sin(0.5 * np.pi * d / max(lo, 1e-6)) if lo > 0 else 1.0,
                                  np.where(d < hi, np.cos(0.5 * np.pi * (d - lo) / (hi - lo)), 0.0))
                     w = np.where(rest_fascia[:, 2] > centre[2] - 2.5, w, 0.0)   # front of the face only
+                    if spec.get('spare_lids', False):    # an orbital ring pulls the skin around the lids, not the lids
+                        w = w * (1.0 - lid_weight)
+                    w = np.where(rest_fascia[:, 1] > centre[1], w * float(spec.get('upper_weight', 1.0)), w)
                     if abs(centre[0]) < 0.5:     # a midline sphincter: each side owns its half
                         s = 1.0 if side == 'L' else -1.0
                         w = w * np.clip(0.5 + s * rest_fascia[:, 0] / 0.6, 0.0, 1.0)

@@ -39,6 +39,16 @@ class _CholeskySolve:
         return x
 
 
+def _behind_every_point(centre, forward, points, clearance):
+    """`centre` moved back along `forward` until every point is at least `clearance` from it."""
+    rel = points - centre
+    along = rel @ forward
+    across2 = np.einsum('ij,ij->i', rel, rel) - along ** 2
+    # |rel + s * forward| >= clearance for each point, s >= 0 the distance moved back
+    need = np.sqrt(np.maximum(clearance ** 2 - across2, 0.0)) - along
+    return centre - forward * max(float(need.max()), 0.0)
+
+
 def _smoothstep(t):
     t = np.clip(t, 0.0, 1.0)
     return t * t * (3 - 2 * t)
@@ -80,7 +90,7 @@ class FaceModel:
 
         self._build_springs(cfg['springs'])
         self._build_jaw(cfg['jaw'])
-        self.muscles = MuscleSet(muscle_config or load_muscle_config(), self.rest[2 * n:], rest_skin, normals)
+        self.muscles = MuscleSet(muscle_config or load_muscle_config(), self.rest[2 * n:], rest_skin, normals, self.lid_weight)
         # eyeball non-penetration: every node near an eye stays outside the rendered eyeball (plus a gap
         # that shrinks with depth), or, if it starts closer (the canthi), outside its rest distance
         reach = self.eye_radius + float(cfg['eyes']['guard_margin_cm'])
@@ -174,7 +184,10 @@ class FaceModel:
             forward /= np.linalg.norm(forward)
             # the sphere passes `behind_margin` behind the margins
             back = np.sqrt(max(r * r - radial * radial, 0.0)) - eyes['behind_margin']
-            self.eye_centres[e] = pts.mean(axis=0) - forward * back - np.array([0, 0, pts[:, 2].max() - centroid[2]]) * 0.5
+            centre = pts.mean(axis=0) - forward * back - np.array([0, 0, pts[:, 2].max() - centroid[2]]) * 0.5
+            if eyes.get('behind_every_margin', False):
+                centre = _behind_every_point(centre, forward, pts, r + eyes['behind_margin'])
+            self.eye_centres[e] = centre
             d = np.sqrt(((rest[:, 0] - centroid[0]) / ax) ** 2 + ((rest[:, 1] - centroid[1] - eyes['lid_offset_y']) / ay) ** 2)
             inside = (d < 1.0) & (rest[:, 2] > centroid[2] - 1.5)
             self.eye_node[inside] = e
