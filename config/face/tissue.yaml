@@ -11,7 +11,7 @@ rest_face:                 # the canonical mesh relaxed before the tissue is bui
   lip_falloff_cm: 0.9        # the lips move as a whole within this distance of the inner contour ...
   lip_contact_gap_cm: 0.02   # the closed lips are kept this far apart (mentalis 1 pushed the lower lip .25 cm
                              # past the upper, orbicularis oris peripheralis .49 cm, with no contact)
-  lip_corner_fade_cm: 0.8    # ... and less within this of the corners (with no fade the open jaw turns 6 triangles over there)
+  lip_corner_fade_cm: 0.4    # ... and less within this of the corners (at .3 the fully open jaw's blend turns 2 triangles over)
 layers:                    # depth of each layer below the epidermis, measured along the rest normal
   dermal_fatty_depth: 0.15
   fascia_depth: 0.45

@@ -93,9 +93,14 @@ def vertex_normals(vertices, triangles):
 
 def smooth_subdivided(vertices, triangles, n_original, iterations=2):
     """Relax the new midpoint vertices toward the average of their neighbours (originals stay put),
-    so the subdivided surface is smooth instead of faceted at the old triangles."""
+    so the subdivided surface is smooth instead of faceted at the old triangles.  Midpoints on the
+    boundary (the lid margins, the inner lips, the face's outline) stay on their edge: pulled toward
+    their inner neighbours they opened a lens-shaped gap between lips that meet at the original nodes."""
     edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
-    edges = np.unique(edges, axis=0)
+    edges, counts = np.unique(edges, axis=0, return_counts=True)
+    movable = np.zeros(len(vertices), dtype=bool)
+    movable[n_original:] = True
+    movable[edges[counts == 1].ravel()] = False
     result = vertices.copy()
     degree = np.bincount(edges.ravel(), minlength=len(vertices)).astype(np.float64)[:, None]
     for _ in range(iterations):
@@ -103,7 +108,7 @@ def smooth_subdivided(vertices, triangles, n_original, iterations=2):
         np.add.at(total, edges[:, 0], result[edges[:, 1]])
         np.add.at(total, edges[:, 1], result[edges[:, 0]])
         average = total / np.maximum(degree, 1)
-        result[n_original:] = 0.5 * result[n_original:] + 0.5 * average[n_original:]
+        result[movable] = 0.5 * result[movable] + 0.5 * average[movable]
     return result
 
 
