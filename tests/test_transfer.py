@@ -56,15 +56,16 @@ def test_transfer_video_writes_every_output(tmp_path, asset):
     assert int(avatar.get(cv2.CAP_PROP_FRAME_COUNT)) == 24
     ok, frame = avatar.read()
     assert ok and frame.shape[:2] == (256, 256)
-    assert face_height_fraction(frame[:, :, ::-1]) >= 0.5
+    assert face_height_fraction(frame[:, :, ::-1]) >= 0.7, 'the portrait view: the face fills 70 % of the height'
 
 
 def face_height_fraction(rgb):
-    """Fraction of the image's rows in which the face (anything not the plain background) appears."""
-    from face_sim.renderer import load_render_config
-    background = 255 * np.asarray(load_render_config()['background'])
-    rows = np.nonzero((np.abs(rgb.astype(float) - background).max(axis=2) > 25).any(axis=1))[0]
-    return (rows.max() - rows.min() + 1) / rgb.shape[0] if len(rows) else 0.0
+    """The face's height (forehead to chin: landmarks 10 to 152, by our extractor) over the image's."""
+    from face_perception.extractor import AUExtractor
+    with AUExtractor(running_mode='image') as extractor:
+        result = extractor.extract(rgb)
+    assert result.success, result.reason
+    return (result.landmarks[152, 1] - result.landmarks[10, 1]) / rgb.shape[0]
 
 
 @pytest.mark.slow

@@ -229,7 +229,18 @@ class FaceRenderer:
             far = max(far, cam['distance_cm'] + self.head_scene.backdrop_distance + 20.0)
         self.camera = pyrender.PerspectiveCamera(yfov=np.radians(cam['yfov_deg']), aspectRatio=self.width / self.height,
                                                  znear=cam['distance_cm'] * 0.5, zfar=far)
-        scene.add(self.camera, pose=camera_pose)
+        self._main_camera_node = scene.add(self.camera, pose=camera_pose)
+        # a closer view for people to look at (`portrait_camera`): `render` draws the main view that the
+        # extractor and the training data were read in, `portrait` the same frame again through this one
+        self._portrait_node = None
+        if cfg.get('portrait_camera'):
+            portrait = cfg['portrait_camera']
+            pose = np.eye(4)
+            pose[:3, 3] = np.asarray(portrait['target']) + np.array([0, 0, portrait['distance_cm']])
+            self.portrait_camera = pyrender.PerspectiveCamera(yfov=np.radians(portrait['yfov_deg']), aspectRatio=self.width / self.height,
+                                                              znear=portrait['distance_cm'] * 0.5, zfar=far)
+            self._portrait_node = scene.add(self.portrait_camera, pose=pose)
+            scene.main_camera_node = self._main_camera_node
         for key in ('key', 'fill'):
             light = cfg['lighting'][key]
             direction = np.asarray(light['direction'], float)
@@ -360,4 +371,20 @@ class FaceRenderer:
             primitive.positions = self._interleaved[:, 0:3].copy()
             primitive.color_0 = self._interleaved[:, 5:9].copy()
         color, _ = renderer.render(self.scene, flags=self._flags)
+        return np.ascontiguousarray(color[..., :3])
+
+    def portrait(self):
+        """The frame last drawn by `render`, seen through `portrait_camera` (render.yaml): the face fills about
+        72 % of the image height instead of the main view's 58 %.  H x W x 3 uint8."""
+        if self._portrait_node is None:
+            raise ValueError('face/render.yaml has no portrait_camera')
+        renderer = self._renderer
+        if renderer.viewport_width != self.width or renderer.viewport_height != self.height:
+            renderer.viewport_width, renderer.viewport_height = self.width, self.height
+        self.portrait_camera.aspectRatio = self.width / self.height
+        self.scene.main_camera_node = self._portrait_node
+        try:
+            color, _ = renderer.render(self.scene, flags=self._flags)
+        finally:
+            self.scene.main_camera_node = self._main_camera_node
         return np.ascontiguousarray(color[..., :3])

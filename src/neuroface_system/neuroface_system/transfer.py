@@ -100,7 +100,8 @@ class Transfer:
 
     def run(self, frames, source_results, fps, still=False, progress=True, on_pair=None):
         """Transfer frame i of the iterable `frames` using `source_results[i]`; `on_pair(source,
-        render)` gets each pair as it is made (nothing is kept but the per-frame results)."""
+        portrait)` gets each source frame with the render seen through the portrait camera, as it is made
+        (nothing is kept but the per-frame results; the extractor reads the main view)."""
         from tqdm import tqdm
         from face_controller.evaluation import network_inputs
         from neck_controller.posture import matrix_to_euler
@@ -149,7 +150,7 @@ class Transfer:
                     self.model.step(activations[i])
                 image = self.renderer.render(head_rotation=head, neck_angles=neck_angles)
                 if on_pair is not None:
-                    on_pair(frame, image)
+                    on_pair(frame, self.renderer.portrait())
                 pending.append(worker.submit(reader.extract, image, None if still else i * 1000.0 / fps))
             transferred = [future.result() for future in pending]
         if len(transferred) != count:
