@@ -237,9 +237,9 @@ class FaceRenderer:
             portrait = cfg['portrait_camera']
             pose = np.eye(4)
             pose[:3, 3] = np.asarray(portrait['target']) + np.array([0, 0, portrait['distance_cm']])
-            self.portrait_camera = pyrender.PerspectiveCamera(yfov=np.radians(portrait['yfov_deg']), aspectRatio=self.width / self.height,
-                                                              znear=portrait['distance_cm'] * 0.5, zfar=far)
-            self._portrait_node = scene.add(self.portrait_camera, pose=pose)
+            camera = pyrender.PerspectiveCamera(yfov=np.radians(portrait['yfov_deg']), aspectRatio=self.width / self.height,
+                                                znear=portrait['distance_cm'] * 0.5, zfar=far)
+            self._portrait_node = scene.add(camera, pose=pose)
             scene.main_camera_node = self._main_camera_node
         for key in ('key', 'fill'):
             light = cfg['lighting'][key]
@@ -350,10 +350,6 @@ class FaceRenderer:
         jaw = np.eye(4)
         jaw[:3, :3], jaw[:3, 3] = R, t
         self.scene.set_pose(self.lower_teeth, jaw)
-        renderer = self._renderer
-        if renderer.viewport_width != self.width or renderer.viewport_height != self.height:
-            renderer.viewport_width, renderer.viewport_height = self.width, self.height
-        self.camera.aspectRatio = self.width / self.height
         self._interleaved[:, 0:3] = vertices
         cross = self._triangle_cross(vertices)
         normals = self._normals(cross)
@@ -370,21 +366,24 @@ class FaceRenderer:
         else:
             primitive.positions = self._interleaved[:, 0:3].copy()
             primitive.color_0 = self._interleaved[:, 5:9].copy()
-        color, _ = renderer.render(self.scene, flags=self._flags)
-        return np.ascontiguousarray(color[..., :3])
+        return self._draw(self._main_camera_node)
 
     def portrait(self):
         """The frame last drawn by `render`, seen through `portrait_camera` (render.yaml): the face fills about
-        72 % of the image height instead of the main view's 58 %.  H x W x 3 uint8."""
+        73 % of the image height instead of the main view's 58 %.  H x W x 3 uint8."""
         if self._portrait_node is None:
             raise ValueError('face/render.yaml has no portrait_camera')
+        self.scene.main_camera_node = self._portrait_node
+        try:
+            return self._draw(self._portrait_node)
+        finally:
+            self.scene.main_camera_node = self._main_camera_node
+
+    def _draw(self, camera_node):
+        """The scene as it stands, through `camera_node` (the scene's main camera), at this renderer's size."""
         renderer = self._renderer
         if renderer.viewport_width != self.width or renderer.viewport_height != self.height:
             renderer.viewport_width, renderer.viewport_height = self.width, self.height
-        self.portrait_camera.aspectRatio = self.width / self.height
-        self.scene.main_camera_node = self._portrait_node
-        try:
-            color, _ = renderer.render(self.scene, flags=self._flags)
-        finally:
-            self.scene.main_camera_node = self._main_camera_node
+        camera_node.camera.aspectRatio = self.width / self.height
+        color, _ = renderer.render(self.scene, flags=self._flags)
         return np.ascontiguousarray(color[..., :3])
