@@ -85,7 +85,8 @@ class Probe:
         self.node.create_subscription(Image, 'camera/image_raw', self._raw_counter('camera/image_raw'),
                                       qos_profile_sensor_data, raw=True)
         self.node.create_subscription(JointState, 'face/action_units', self._counter('face/action_units'), 50)
-        self.node.create_subscription(JointState, 'face/muscle_activations',
+        from neuroface_msgs.msg import MuscleActivations
+        self.node.create_subscription(MuscleActivations, 'face/muscle_activations',
                                       self._counter('face/muscle_activations'), 50)
         self.node.create_subscription(Image, 'face/image', self._on_render, 10)
 

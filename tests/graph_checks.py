@@ -59,7 +59,8 @@ class GraphRecorder:
         self.camera_frames = 0
         node.create_subscription(JointState, 'face/action_units', self._store(self.aus), 50)
         node.create_subscription(PoseStamped, 'face/head_pose', self._store(self.poses), 50)
-        node.create_subscription(JointState, 'face/muscle_activations', self._store(self.activations), 50)
+        from neuroface_msgs.msg import MuscleActivations
+        node.create_subscription(MuscleActivations, 'face/muscle_activations', self._store(self.activations), 50)
         node.create_subscription(Image, 'face/image', self._store(self.renders), 50)
         node.create_subscription(JointState, '/neck/joint_states', self._count_joint_state, 10)
         node.create_subscription(Image, 'camera/image_raw', self._count_camera, qos_profile_sensor_data)

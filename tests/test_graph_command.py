@@ -5,7 +5,8 @@ import subprocess
 import sys
 
 import pytest
-from sensor_msgs.msg import Image, JointState
+from neuroface_msgs.msg import MuscleActivations, MuscleCommands
+from sensor_msgs.msg import Image
 
 from graph_runs import graph_children, record_faces_and_renders, run_graph_until
 
@@ -18,8 +19,8 @@ def test_graph_command_renders_the_face(ros_node, asset, mode):
     (node_graph.yaml `starts_after`), sends its muscle commands."""
     renders, activations, commands = [], [], []
     ros_node.create_subscription(Image, 'face/image', renders.append, 10)
-    ros_node.create_subscription(JointState, 'face/muscle_activations', activations.append, 10)
-    ros_node.create_subscription(JointState, '/neck/muscle_commands', commands.append, 10)
+    ros_node.create_subscription(MuscleActivations, 'face/muscle_activations', activations.append, 10)
+    ros_node.create_subscription(MuscleCommands, '/neck/muscle_commands', commands.append, 10)
     returncode, output, pid = run_graph_until(
         ros_node, asset('single_face.mp4'), lambda: len(renders) >= 3 and len(activations) >= 3 and len(commands) >= 3,
         lambda: f'{mode}: {len(renders)} renders, {len(activations)} activation messages, {len(commands)} neck commands',

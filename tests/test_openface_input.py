@@ -399,7 +399,8 @@ def test_graph_driven_by_an_openface_csv(ros_node, tmp_path, mode, started):
     path = write_csv(tmp_path / 'graph.csv', rows)
     aus, activations, renders = [], [], []
     ros_node.create_subscription(JointState, 'face/action_units', aus.append, 50)
-    ros_node.create_subscription(JointState, 'face/muscle_activations', activations.append, 50)
+    from neuroface_msgs.msg import MuscleActivations
+    ros_node.create_subscription(MuscleActivations, 'face/muscle_activations', activations.append, 50)
     ros_node.create_subscription(Image, 'face/image', renders.append, 10)
     returncode, output, pid = run_graph_until(
         ros_node, f'openface:{path}', lambda: len(renders) >= 3 and len(activations) >= 3 and len(aus) >= 10,

@@ -35,10 +35,11 @@ def test_one_frame_per_slot(node_processes, ros_node, real_time_factor):
 
 def test_face_follows_the_activations(node_processes, ros_node):
     from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
-    from neuroface.ros_messages import image_to_rgb, named_vector
+    from neuroface_msgs.msg import MuscleActivations
+    from neuroface.ros_messages import image_to_rgb, muscle_activations
     frames = []
     ros_node.create_subscription(Image, 'face/image', frames.append, 10)
-    publisher = ros_node.create_publisher(JointState, 'face/muscle_activations', 10)
+    publisher = ros_node.create_publisher(MuscleActivations, 'face/muscle_activations', 10)
     node_processes.start('simulator', params={'mesh_rate_hz': 0.0})
     assert ros_node.spin_until(lambda: len(frames) >= 5, timeout=60)
     neutral = image_to_rgb(frames[-1]).astype(float)
@@ -48,7 +49,7 @@ def test_face_follows_the_activations(node_processes, ros_node):
     stamp = ros_node.get_clock().now().to_msg()
     deadline = time.monotonic() + 20
     while time.monotonic() < deadline:
-        publisher.publish(named_vector(ACTUATOR_NAMES, jaw_open, stamp))
+        publisher.publish(muscle_activations(ACTUATOR_NAMES, jaw_open, stamp))
         count = len(frames)
         ros_node.spin_until(lambda: len(frames) > count, timeout=1.0)
         if stamp_seconds(frames[-1].header.stamp) >= sent - 1.0 and len(frames) > count + 10:

@@ -61,7 +61,8 @@ class TestGraphLaunch(unittest.TestCase):
         cls.probe = helpers.TopicProbe('graph_launch_probe')
         cls.probe.subscribe(Clock, '/clock')
         cls.probe.subscribe(JointState, '/neck/joint_states')
-        cls.probe.subscribe(JointState, '/neck/muscle_commands')
+        from neuroface_msgs.msg import MuscleCommands
+        cls.probe.subscribe(MuscleCommands, '/neck/muscle_commands')
         cls.probe.subscribe(DiagnosticArray, '/neck/reflex/diagnostics', keep=True)
         cls.probe.subscribe(Marker, 'face/mesh', qos=1)
         cls.probe.subscribe(Image, 'face/image')

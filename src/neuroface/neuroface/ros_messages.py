@@ -2,6 +2,7 @@
 import array
 
 import numpy as np
+from neuroface_msgs.msg import MuscleActivations, MuscleCommands
 from sensor_msgs.msg import Image, JointState
 
 ENCODINGS = {'rgb8': 3, 'bgr8': 3, 'mono8': 1}
@@ -47,7 +48,7 @@ def image_to_rgb(msg):
 
 
 def named_vector(names, position, stamp, velocity=(), effort=(), frame_id=''):
-    """A JointState used as a stamped named vector (AUs, activations, commands)."""
+    """A JointState: joint positions and velocities (the neck), or a stamped named vector (AUs)."""
     msg = JointState()
     msg.header.stamp = stamp
     msg.header.frame_id = frame_id
@@ -58,8 +59,29 @@ def named_vector(names, position, stamp, velocity=(), effort=(), frame_id=''):
     return msg
 
 
+def muscle_activations(names, activation, stamp):
+    """neuroface_msgs/MuscleActivations: one 0-1 activation per name."""
+    msg = MuscleActivations()
+    msg.header.stamp = stamp
+    msg.name = list(names)
+    msg.activation = [float(v) for v in activation]
+    return msg
+
+
+def muscle_commands(names, strain_setpoint, strain_rate_setpoint, feedforward_activation, stamp):
+    """neuroface_msgs/MuscleCommands: the voluntary controller's set-points and feedforward, per muscle."""
+    msg = MuscleCommands()
+    msg.header.stamp = stamp
+    msg.name = list(names)
+    msg.strain_setpoint = [float(v) for v in strain_setpoint]
+    msg.strain_rate_setpoint = [float(v) for v in strain_rate_setpoint]
+    msg.feedforward_activation = [float(v) for v in feedforward_activation]
+    return msg
+
+
 def vector_values(msg, names, field='position'):
-    """Values of `names` from a JointState (by name, any order); KeyError names what is missing."""
+    """Values of `names` from a message with `name` and a parallel array `field` (a JointState's position,
+    MuscleActivations' activation, ...), by name, any order; KeyError names what is missing."""
     values = dict(zip(msg.name, getattr(msg, field)))
     missing = [n for n in names if n not in values]
     if missing:

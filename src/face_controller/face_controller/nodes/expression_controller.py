@@ -1,11 +1,12 @@
 """expression_controller: AUs (face/action_units) in, 52 muscle + jaw activations (face/muscle_activations) out."""
+from neuroface_msgs.msg import MuscleActivations
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from face_controller.controller import ExpressionController
 from face_controller.network import ExpressionNetwork, default_weights_path
 from neuroface import ros_lifecycle, stamps
-from neuroface.ros_messages import named_vector, vector_values
+from neuroface.ros_messages import muscle_activations, vector_values
 
 
 class ExpressionControllerNode(Node):
@@ -21,7 +22,7 @@ class ExpressionControllerNode(Node):
             network, self.get_parameter('normalize').value, self.get_parameter('normalize_warmup_frames').value,
             self.get_parameter('hold_time').value, self.get_parameter('relax_time').value)
         self.au_names = network.au_names
-        self.publisher = self.create_publisher(JointState, 'face/muscle_activations', 10)
+        self.publisher = self.create_publisher(MuscleActivations, 'face/muscle_activations', 10)
         self.subscription = self.create_subscription(JointState, 'face/action_units', self.aus_callback, 10)
 
     def aus_callback(self, msg):
@@ -33,7 +34,7 @@ class ExpressionControllerNode(Node):
             self.get_logger().warn(f'face/action_units: {error}; treating as no face', throttle_duration_sec=2.0)
             aus = None
         activations = self.controller.update(aus, time_s)
-        self.publisher.publish(named_vector(self.controller.names, activations, msg.header.stamp))
+        self.publisher.publish(muscle_activations(self.controller.names, activations, msg.header.stamp))
 
 
 def main(args=None):

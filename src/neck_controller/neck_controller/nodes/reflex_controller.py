@@ -3,8 +3,8 @@
 itself is reflex.py."""
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from neuroface_msgs.msg import MuscleCommands
 from rclpy.node import Node
-from sensor_msgs.msg import JointState
 
 from neck_controller.reflex import ReflexController
 from neuroface import ros_lifecycle, stamps
@@ -36,7 +36,7 @@ class ReflexControllerNode(Node):
         self.updates = 0
         self.commands = 0
         self.diagnostics_publisher = self.create_publisher(DiagnosticArray, '/neck/reflex/diagnostics', 10)
-        self.create_subscription(JointState, '/neck/muscle_commands', self.command_callback, 10)
+        self.create_subscription(MuscleCommands, '/neck/muscle_commands', self.command_callback, 10)
 
     def parameters_callback(self, params):
         from rcl_interfaces.msg import SetParametersResult
@@ -57,8 +57,9 @@ class ReflexControllerNode(Node):
             self.get_logger().warn(f'muscle command lacks {missing}', throttle_duration_sec=5.0)
             return
         stamp = stamps.to_seconds(msg.header.stamp)
-        self.controller.set_command(stamp, np.asarray(msg.position)[order], np.asarray(msg.velocity)[order],
-                                    np.asarray(msg.effort)[order])
+        self.controller.set_command(stamp, np.asarray(msg.strain_setpoint)[order],
+                                    np.asarray(msg.strain_rate_setpoint)[order],
+                                    np.asarray(msg.feedforward_activation)[order])
         self.commands += 1
 
     def update(self, time, period):

@@ -2,12 +2,14 @@
 simulation time, triggered by the joint-state stamps). The controller itself is voluntary.py."""
 import numpy as np
 from geometry_msgs.msg import PoseStamped, QuaternionStamped
+from neuroface_msgs.msg import MuscleCommands
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from neck_controller.head_target import neck_target_from_camera_quaternion
 from neck_controller.voluntary import build_voluntary_controller
 from neuroface import ros_lifecycle
+from neuroface.ros_messages import muscle_commands
 from neuroface.stamps import to_seconds as stamp_seconds
 
 
@@ -21,7 +23,7 @@ class VoluntaryControllerNode(Node):
         self.period = 1.0 / float(self.get_parameter('rate_hz').value)
         self.controller.period = self.period
         self.next_tick = None
-        self.publisher = self.create_publisher(JointState, '/neck/muscle_commands', 10)
+        self.publisher = self.create_publisher(MuscleCommands, '/neck/muscle_commands', 10)
         self.create_subscription(QuaternionStamped, '/head/target', self.target_callback, 10)
         # the observed head pose (camera frame, from au_extractor) becomes the neck target
         self.create_subscription(PoseStamped, 'face/head_pose', self.head_pose_callback, 10)
@@ -52,13 +54,7 @@ class VoluntaryControllerNode(Node):
         qpos = np.asarray(msg.position, dtype=float)[order]
         qvel = np.asarray(msg.velocity, dtype=float)[order] if len(msg.velocity) == len(msg.name) else None
         e_set, edot_set, a_ff = self.controller.update(now, self.period, qpos, qvel)
-        out = JointState()
-        out.header.stamp = msg.header.stamp
-        out.name = self.muscle_names
-        out.position = e_set.tolist()
-        out.velocity = edot_set.tolist()
-        out.effort = a_ff.tolist()
-        self.publisher.publish(out)
+        self.publisher.publish(muscle_commands(self.muscle_names, e_set, edot_set, a_ff, msg.header.stamp))
 
 
 def main(args=None):

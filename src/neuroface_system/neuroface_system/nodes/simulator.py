@@ -18,6 +18,7 @@ import time
 import numpy as np
 import rclpy
 from geometry_msgs.msg import Point
+from neuroface_msgs.msg import MuscleActivations
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
@@ -91,7 +92,7 @@ class Simulator(Node):
         self.image_publisher = self.create_publisher(Image, 'face/image', 10)
         self.marker_publisher = self.create_publisher(Marker, 'face/mesh', 1)
         self.skeleton_publisher = self.create_publisher(MarkerArray, '/neck/markers', 10)
-        self.create_subscription(JointState, 'face/muscle_activations', self.activation_callback, 10)
+        self.create_subscription(MuscleActivations, 'face/muscle_activations', self.activation_callback, 10)
 
         self.physics_thread = threading.Thread(target=self._run, args=(self.physics_loop,), name='physics',
                                                daemon=True)
@@ -142,7 +143,7 @@ class Simulator(Node):
 
     def activation_callback(self, msg):
         try:
-            values = vector_values(msg, self.sim.actuator_names)
+            values = vector_values(msg, self.sim.actuator_names, 'activation')
             with self.tick:
                 self.sim.set_face_activation(values)
                 self.source_stamp = msg.header.stamp
@@ -251,6 +252,8 @@ class Simulator(Node):
 
 
 def main(args=None):
+    import os, sys
+    if os.environ.get('NF_SWITCH'): sys.setswitchinterval(float(os.environ['NF_SWITCH']))
     stop = ros_lifecycle.init(args)
     node = ros_lifecycle.build('simulator', Simulator)
     executor = SingleThreadedExecutor()  # callbacks only copy messages in; physics and face have own threads
