@@ -252,8 +252,6 @@ class Simulator(Node):
 
 
 def main(args=None):
-    import os, sys
-    if os.environ.get('NF_SWITCH'): sys.setswitchinterval(float(os.environ['NF_SWITCH']))
     stop = ros_lifecycle.init(args)
     node = ros_lifecycle.build('simulator', Simulator)
     executor = SingleThreadedExecutor()  # callbacks only copy messages in; physics and face have own threads
