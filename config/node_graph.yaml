@@ -3,29 +3,35 @@
 # file in config/ros/ (the one place its defaults live), and the class `neuroface graph --one-process`
 # composes. Read by neuroface.node_registry.
 
-# One source feeds the graph, picked by the kind of input.
+# One source feeds the graph, picked by the kind of input. `first_frame_after`: `neuroface graph` starts the
+# source's process with the others (its imports overlap theirs) but holds its first frame until these nodes
+# are built: frames sent earlier are lost to the face and load the 2 cores the graph is starting on.
 sources:
   video:
     package: face_perception
     executable: video_source
     parameters: video_source.yaml
     class: face_perception.nodes.video_source:VideoSource
+    first_frame_after: [au_extractor, expression_controller, simulator]
   camera:
     package: face_perception
     executable: video_source
     parameters: camera.yaml
     class: face_perception.nodes.video_source:VideoSource
+    first_frame_after: [au_extractor, expression_controller, simulator]
   bag:
     package: face_perception
     executable: bag_replay
     parameters: bag_replay.yaml
     class: face_perception.nodes.bag_replay:BagReplay
+    first_frame_after: [au_extractor, expression_controller, simulator]
   openface:           # an OpenFace CSV: publishes the AUs and head pose itself, in place of au_extractor
     package: face_perception
     executable: openface_replay
     parameters: openface_replay.yaml
     class: face_perception.nodes.openface_replay:OpenFaceReplayNode
     replaces: [au_extractor]
+    first_frame_after: [expression_controller, simulator]
 
 # The processing graph, in start order.
 nodes:

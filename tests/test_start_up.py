@@ -51,3 +51,35 @@ def test_after_the_warm_up_the_graph_compiles_no_numba_kernel():
     lines = dict(line.split(': ', 1) for line in done.stdout.splitlines() if ': ' in line)
     assert int(lines['kernels run']) >= 5, done.stdout
     assert lines['compiled here'] == '[]', done.stdout
+
+
+def test_a_source_held_by_the_start_signal_goes_when_the_pipe_is_written_or_closed(monkeypatch):
+    """node_start.StartSignal: given at once without $NEUROFACE_GO_FD (ros2 launch, a test); with it, not before
+    `neuroface graph` writes to the pipe or closes it (its graph built, or the graph gone)."""
+    import os
+    from neuroface import node_start
+    monkeypatch.delenv(node_start.GO_FD, raising=False)
+    assert node_start.StartSignal().given()
+    for release in ('write', 'close'):
+        read, write = os.pipe()
+        monkeypatch.setenv(node_start.GO_FD, str(read))
+        signal = node_start.StartSignal()
+        assert node_start.GO_FD not in os.environ, 'the variable is taken, so that no child process inherits it'
+        assert not signal.given() and not signal.given()
+        if release == 'write':
+            os.write(write, b'go')
+        os.close(write)
+        assert signal.given() and signal.given(), release
+
+
+def test_every_source_holds_its_first_frame_until_the_face_can_be_made():
+    """config/node_graph.yaml: each source's first frame waits for the simulator and for whatever reads its frames
+    before the simulator (`first_frame_after`), and those are nodes of the graph it feeds."""
+    from neuroface import node_registry
+    registry = node_registry.load()
+    for kind, source in registry.sources.items():
+        graph = {node.executable for node in registry.graph_for(source)}
+        assert 'simulator' in source.first_frame_after, kind
+        assert set(source.first_frame_after) <= graph, (kind, source.first_frame_after)
+        readers = {'au_extractor', 'expression_controller'} & graph
+        assert readers <= set(source.first_frame_after), (kind, readers)

@@ -17,6 +17,7 @@ class NodeEntry:
     composes: tuple = ()      # nodes living in this node's process (the simulator's reflex_controller)
     replaces: tuple = ()      # graph nodes a source stands in for (openface_replay: au_extractor)
     starts_after: tuple = ()  # `neuroface graph` starts it once these nodes are built (off the first face's path)
+    first_frame_after: tuple = ()  # a source: `neuroface graph` holds its first frame until these nodes are built
 
     @property
     def name(self):
@@ -49,7 +50,8 @@ class Registry:
 def _entry(data):
     return NodeEntry(package=data['package'], executable=data['executable'], parameters=data['parameters'],
                      node_class=data['class'], composes=tuple(data.get('composes', ())),
-                     replaces=tuple(data.get('replaces', ())), starts_after=tuple(data.get('starts_after', ())))
+                     replaces=tuple(data.get('replaces', ())), starts_after=tuple(data.get('starts_after', ())),
+                     first_frame_after=tuple(data.get('first_frame_after', ())))
 
 
 def load(path=None):

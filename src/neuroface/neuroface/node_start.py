@@ -49,3 +49,38 @@ def report_ready(name):
         os.close(int(fd))
     except (OSError, ValueError):   # the reader went away: nobody waits for it
         pass
+
+
+GO_FD = 'NEUROFACE_GO_FD'
+
+
+class StartSignal:
+    """Whether a source may send its first frame. `neuroface graph` starts the source's process with the
+    graph's other nodes, so that its imports overlap theirs, and holds its frames back until the nodes that
+    must see them are built: it writes to (or closes) the pipe whose read end $NEUROFACE_GO_FD names. Frames
+    sent before would only load the machine while the graph is still starting (the extractor reading frames
+    no face is made of). Without $NEUROFACE_GO_FD (ros2 launch, ros2 run, a test) `given()` is True at once."""
+
+    def __init__(self):
+        fd = os.environ.pop(GO_FD, None)
+        self._fd = None
+        if fd is not None:
+            try:
+                self._fd = int(fd)
+                os.set_blocking(self._fd, False)
+            except (OSError, ValueError):   # not an open descriptor: nobody will signal
+                self._fd = None
+
+    def given(self):
+        """True once the signal came (or the signaller went away); never blocks."""
+        if self._fd is None:
+            return True
+        try:
+            os.read(self._fd, 64)           # b'' when the writer closed its end: also a start
+        except BlockingIOError:
+            return False
+        except OSError:
+            pass
+        os.close(self._fd)
+        self._fd = None
+        return True

@@ -14,7 +14,7 @@ from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
 from face_perception.bags import BagError, bag_info, raw_messages
-from neuroface import ros_lifecycle, stamps
+from neuroface import node_start, ros_lifecycle, stamps
 
 RELIABILITY = {'reliable': ReliabilityPolicy.RELIABLE, 'best_effort': ReliabilityPolicy.BEST_EFFORT}
 
@@ -83,6 +83,7 @@ class BagReplay(Node):
         self.pass_index = 0
         self.published = 0
         self.started_at = None        # time.monotonic() of bag start_ns in the current schedule
+        self.start_signal = node_start.StartSignal()   # `neuroface graph` holds the bag until it is built
         self.next_clock_ns = None
         self.finished = False
         self.ended_at = None          # time.monotonic() when the timer stopped at the bag's end
@@ -117,6 +118,8 @@ class BagReplay(Node):
             return True
         wanted = self.get_parameter('wait_for_subscribers').value
         if any(p.get_subscription_count() < wanted for p in self.publishers_by_topic.values()):
+            return False
+        if not self.start_signal.given():
             return False
         self.started_at = time.monotonic() + self.get_parameter('start_delay').value
         self._open_pass()

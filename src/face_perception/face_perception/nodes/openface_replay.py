@@ -19,7 +19,7 @@ from std_msgs.msg import Header
 from face_perception.nodes.au_extractor import AUExtractorNode
 from face_perception.openface_csv import read_openface_track
 from face_perception.openface_replay import VECTOR_NAMES, OpenFaceReplay, action_unit_values
-from neuroface import ros_lifecycle
+from neuroface import node_start, ros_lifecycle
 from neuroface.ros_messages import named_vector
 
 
@@ -44,6 +44,7 @@ class OpenFaceReplayNode(Node):
         # a steady-clock timer: it runs with use_sim_time before any /clock, and composed in one process
         self.timer = self.create_timer(0.005, self.timer_callback, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.started_at = None      # time.monotonic() of the first row
+        self.start_signal = node_start.StartSignal()   # `neuroface graph` holds the rows until it is built
         self.start_stamp = None     # the node clock's time of the first row
         self.published = 0
         self.finished = False
@@ -56,6 +57,8 @@ class OpenFaceReplayNode(Node):
         if self.started_at is None:
             wanted = self.get_parameter('wait_for_subscribers').value
             if min(self.au_publisher.get_subscription_count(), self.pose_publisher.get_subscription_count()) < wanted:
+                return
+            if not self.start_signal.given():
                 return
             delay = self.get_parameter('start_delay').value
             self.started_at = time.monotonic() + delay

@@ -4,7 +4,7 @@ from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import Image
 
 from face_perception.frame_sources import FrameSourceError, open_source
-from neuroface import ros_lifecycle
+from neuroface import node_start, ros_lifecycle
 from neuroface.ros_messages import rgb_to_image
 
 
@@ -26,10 +26,13 @@ class VideoSource(Node):
         self.frame_id = self.get_parameter('frame_id').value
         self.published = 0
         self.finished = False
+        self.start_signal = node_start.StartSignal()   # `neuroface graph` holds the first frame until it is built
         self.timer = self.create_timer(1.0 / self.source.fps, self.timer_callback)
         self.get_logger().info(f'publishing {source} at {self.source.fps:.2f} fps on {self.publisher.topic_name}')
 
     def timer_callback(self):
+        if not self.start_signal.given():
+            return
         try:
             frame = next(self.frames)
         except StopIteration:

@@ -144,20 +144,23 @@ def run_composed(source, params_file, duration):
 
 
 def run_processes(source, params_file, duration, stop_timeout=10.0, check=None, hold_timeout=20.0):
-    """One process per node. The source starts last (everything listens when frames flow); a node whose
-    registry entry `starts_after` others starts once they report themselves built (node_start.report_ready,
-    through a pipe) or after `hold_timeout` s. `check()` runs while the first nodes start (the source's check:
-    its imports no longer delay them); an error there stops them and is raised."""
+    """One process per node. The source starts last, and its first frame waits until the nodes of its registry
+    entry's `first_frame_after` are built (node_start.StartSignal, through a pipe); a node whose entry `starts_after`
+    others starts once they report themselves built (node_start.report_ready, through a pipe). Either waits at
+    most `hold_timeout` s. `check()` runs while the first nodes start (the source's check: its imports no longer
+    delay them); an error there stops them and is raised."""
     bin_dir = Path(sys.executable).parent
     processes = []
     ready_read, ready_write = os.pipe()
     os.set_blocking(ready_read, False)
     ready, ready_text = set(), b''
     env = dict(os.environ, **{node_start.READY_FD: str(ready_write)})
+    go_read, go_write = os.pipe()
 
-    def start(executable):
+    def start(executable, go=False):
+        node_env, fds = (dict(env, **{node_start.GO_FD: str(go_read)}), (ready_write, go_read)) if go else (env, (ready_write,))
         processes.append(subprocess.Popen([str(bin_dir / executable), '--ros-args', '--params-file', params_file],
-                                          start_new_session=True, env=env, pass_fds=(ready_write,)))
+                                          start_new_session=True, env=node_env, pass_fds=fds))
 
     def poll_ready():
         nonlocal ready_text
@@ -174,6 +177,7 @@ def run_processes(source, params_file, duration, stop_timeout=10.0, check=None, 
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stopping.set())
     held = [row[1] for row in graph_nodes(source) if registry().node(row[1]).starts_after]
+    frames_wait_for = set(registry().node(source[1]).first_frame_after)
     try:
         for package, executable, _, _ in graph_nodes(source):
             if executable not in held:
@@ -182,14 +186,20 @@ def run_processes(source, params_file, duration, stop_timeout=10.0, check=None, 
                 return 0
         if check is not None:
             check()
-        start(source[1])
+        start(source[1], go=True)
+        os.close(go_read)
+        go_read = None
         started = time.monotonic()
         print(f'graph: {len(processes) + len(held)} processes; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None
         while not stopping.is_set() and (end is None or time.monotonic() < end):
-            time.sleep(0.05 if held else 0.2)
-            if held:
+            time.sleep(0.02 if go_write is not None else 0.05 if held else 0.2)
+            if held or go_write is not None:
                 poll_ready()
+            if go_write is not None and (frames_wait_for <= ready or time.monotonic() - started > hold_timeout):
+                os.close(go_write)      # the source's StartSignal reads the end of the pipe: its first frame goes
+                go_write = None
+            if held:
                 for executable in list(held):
                     if set(registry().node(executable).starts_after) <= ready or \
                             time.monotonic() - started > hold_timeout:
@@ -200,8 +210,9 @@ def run_processes(source, params_file, duration, stop_timeout=10.0, check=None, 
                 print(f'graph: a node exited with {dead[0].returncode}: {dead[0].args[0]}', file=sys.stderr)
                 return 1
     finally:
-        os.close(ready_write)
-        os.close(ready_read)
+        for fd in (ready_write, ready_read, go_read, go_write):
+            if fd is not None:
+                os.close(fd)
         stop_processes(processes, stop_timeout)
     return 0
 
