@@ -127,3 +127,28 @@ def test_full_head_found_at_the_sheet_corners(model):
                     if not extractor.extract(renderer.render(head_rotation=head_rotation(yaw, pitch))).success:
                         missed.append((name, yaw, pitch))
     assert not missed
+
+
+def test_the_lean_draw_gives_pyrenders_image_bit_for_bit(model):
+    """renderer._LeanForwardPass draws every frame after the first; the image is pyrender's own pass's, at random
+    expressions and head turns, for the full head and the mask alone, and when another scene has drawn in the
+    process's GL context in between (pyrender then unloads this scene's meshes: the frame falls back to its pass)."""
+    from face_sim.renderer import FaceRenderer
+    rng = np.random.default_rng(15)
+    full = FaceRenderer(96, 96, model=model)
+    mask = FaceRenderer(80, 80, model=model, head_config=_head_config(enabled=False))
+    for trial in range(3):
+        model.reset()
+        model.step(np.clip(neutral_activation() + rng.uniform(0.0, 0.7, neutral_activation().shape), 0.0, 1.0))
+        q = rng.normal(size=4) * [1.0, 0.15, 0.15, 0.15] + [3.0, 0, 0, 0]
+        for renderer in (full, mask):
+            renderer.lean, renderer._lean = False, None
+            reference = renderer.render(head_rotation=q / np.linalg.norm(q))
+            renderer.lean = True
+            renderer.render(head_rotation=q / np.linalg.norm(q))        # pyrender's pass, then the lean one is built
+            assert renderer._lean is not None
+            lean = renderer.render(head_rotation=q / np.linalg.norm(q))
+            assert np.array_equal(lean, reference), (trial, renderer.head_scene is not None)
+        # the other renderer drew last: this frame goes through pyrender's pass again, the same image
+        again = full.render(head_rotation=q / np.linalg.norm(q))
+        assert np.array_equal(again, full.render(head_rotation=q / np.linalg.norm(q)))

@@ -1,4 +1,8 @@
 # Camera, lighting and materials of the face renderer (cm, head frame: x subject's left, y up, z forward).
+# Mesa's software rasterizer (llvmpipe) threads for the process's GL context (LP_NUM_THREADS, unless the
+# environment sets it): 0 = rasterize in the drawing thread. The same image bit for bit; a 256 px frame's draw
+# took 6.7-6.9 ms of CPU with 0 against 7.5-8.3 ms with 2 (session 15): on 2 cores the graph is CPU-bound.
+raster_threads: 0
 camera:
   yfov_deg: 30.0
   distance_cm: 60.0          # face ~55-60% of the image height

@@ -12,6 +12,7 @@ smoothed over the mesh (config `folds`): nasolabial folds, crow's feet, glabella
     renderer = FaceRenderer(256, 256)
     rgb = renderer.render(skin_vertices, head_rotation=R, jaw_pose=(R_jaw, t_jaw))   # H x W x 3 uint8
 """
+import ctypes
 import os
 
 import numpy as np
@@ -117,6 +118,102 @@ def _install_single_sample_framebuffer(renderer):
     renderer._configure_main_framebuffer = configure
     renderer._delete_main_framebuffer = delete
     renderer._read_main_framebuffer = read
+
+
+class _LeanForwardPass:
+    """pyrender's forward pass over this renderer's scene (FLAT, offscreen), with what pyrender looks up again on
+    every frame looked up once: the shader program of each primitive (pyrender queries the GL limits to choose it,
+    per primitive and frame), the uniform locations (one glGetUniformLocation per uniform and primitive) and the
+    scene graph's poses. The same GL calls with the same values in the same order, so the image is the same, bit
+    for bit (tests/test_face_sim.py); about 5 ms less Python per 256 px frame. Valid while the shared GL
+    context holds this scene's meshes: another scene drawn in between (pyrender then unloads these) sends the
+    next frame through pyrender's own pass, which loads them again."""
+
+    UNIFORMS = ('V', 'P', 'cam_pos', 'M', 'material.emissive_factor', 'material.base_color_factor',
+                'material.metallic_factor', 'material.roughness_factor', 'material.base_color_texture')
+
+    def __init__(self, renderer, scene, flags):
+        """`renderer`: the pyrender Renderer that has just drawn `scene` with `flags` (OFFSCREEN included)."""
+        from OpenGL import GL
+        from pyrender.constants import ProgramFlags
+        self.scene = scene
+        self.flags = flags
+        self.items = []
+        for node in scene.mesh_nodes:
+            for primitive in node.mesh.primitives:
+                program = renderer._get_primitive_program(primitive, flags, ProgramFlags.USE_MATERIAL)
+                locations = {name: GL.glGetUniformLocation(program._program_id, name) for name in self.UNIFORMS}
+                self.items.append((node, primitive, program, locations))
+        self.meshes = set(scene.meshes)
+
+    def valid_for(self, renderer):
+        return renderer._meshes == self.meshes
+
+    def draw(self, renderer):
+        from OpenGL import GL
+        scene = self.scene
+        renderer._configure_forward_pass_viewport(self.flags)
+        GL.glClearColor(*scene.bg_color)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_MULTISAMPLE)
+        camera_node = scene.main_camera_node
+        camera_pose = scene.get_pose(camera_node)
+        P = camera_node.camera.get_projection_matrix(width=renderer.viewport_width, height=renderer.viewport_height)
+        V = np.linalg.inv(camera_pose)
+        cam_pos = camera_pose[:3, 3].astype(np.float32)
+        poses = {node: scene.get_pose(node) for node, _, _, _ in self.items}
+        # pyrender's order: solid nodes before transparent ones, each farthest from the camera first (a stable sort
+        # of the scene's mesh nodes, as pyrender's)
+        order = sorted(range(len(self.items)), key=lambda k: (self.items[k][0].mesh.is_transparent,
+                                                             -np.linalg.norm(poses[self.items[k][0]][:3, 3] - camera_pose[:3, 3])))
+        program = None
+        for k in order:
+            node, primitive, program, loc = self.items[k]
+            material = primitive.material
+            program._bind()
+            if loc['V'] != -1:
+                GL.glUniformMatrix4fv(loc['V'], 1, GL.GL_TRUE, V)
+            if loc['P'] != -1:
+                GL.glUniformMatrix4fv(loc['P'], 1, GL.GL_TRUE, P)
+            if loc['cam_pos'] != -1:
+                GL.glUniform3fv(loc['cam_pos'], 1, cam_pos)
+            if loc['M'] != -1:
+                GL.glUniformMatrix4fv(loc['M'], 1, GL.GL_TRUE, poses[node])
+            primitive._bind()
+            if material.baseColorTexture is not None:
+                GL.glActiveTexture(GL.GL_TEXTURE0)
+                material.baseColorTexture._bind()
+                if loc['material.base_color_texture'] != -1:
+                    GL.glUniform1i(loc['material.base_color_texture'], 0)
+            if loc['material.emissive_factor'] != -1:
+                GL.glUniform3fv(loc['material.emissive_factor'], 1, np.asarray(material.emissiveFactor, np.float32))
+            if loc['material.base_color_factor'] != -1:
+                GL.glUniform4fv(loc['material.base_color_factor'], 1, np.asarray(material.baseColorFactor, np.float32))
+            if loc['material.metallic_factor'] != -1:
+                GL.glUniform1f(loc['material.metallic_factor'], float(material.metallicFactor))
+            if loc['material.roughness_factor'] != -1:
+                GL.glUniform1f(loc['material.roughness_factor'], float(material.roughnessFactor))
+            GL.glEnable(GL.GL_BLEND)
+            if material.alphaMode == 'BLEND':
+                GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+            else:
+                GL.glBlendFunc(GL.GL_ONE, GL.GL_ZERO)
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if material.wireframe else GL.GL_FILL)
+            if material.doubleSided:
+                GL.glDisable(GL.GL_CULL_FACE)
+            else:
+                GL.glEnable(GL.GL_CULL_FACE)
+                GL.glCullFace(GL.GL_BACK)
+            GL.glDisable(GL.GL_PROGRAM_POINT_SIZE)
+            if primitive.indices is not None:
+                GL.glDrawElementsInstanced(primitive.mode, primitive.indices.size, GL.GL_UNSIGNED_INT, ctypes.c_void_p(0), 1)
+            else:
+                GL.glDrawArraysInstanced(primitive.mode, 0, len(primitive.positions), 1)
+            primitive._unbind()
+        if program is not None:
+            program._unbind()
+        GL.glFlush()
+        return renderer._read_main_framebuffer(scene, self.flags)
 
 
 class FaceRenderer:
@@ -254,6 +351,8 @@ class FaceRenderer:
         self.scene = scene
         self._flags = pyrender.RenderFlags.FLAT
         self._renderer = self._context()
+        self.lean = True        # later frames through _LeanForwardPass (False: pyrender's pass every frame)
+        self._lean = None
         self._interleaved = np.empty((n_vertices, 9), np.float32)   # position, uv, colour (pyrender's order)
         self._interleaved[:, 3:5] = self._uv
         self._interleaved[:, 8] = 1.0
@@ -322,6 +421,8 @@ class FaceRenderer:
         import pyrender
         renderer = _SHARED.get('renderer')
         if renderer is None:
+            # read when Mesa creates its screen, so before the first context of the process
+            os.environ.setdefault('LP_NUM_THREADS', str(int(self.config.get('raster_threads', 0))))
             renderer = pyrender.OffscreenRenderer(self.width, self.height)
             renderer._platform.make_current()
             _install_single_sample_framebuffer(renderer._renderer)
@@ -381,9 +482,17 @@ class FaceRenderer:
 
     def _draw(self, camera_node):
         """The scene as it stands, through `camera_node` (the scene's main camera), at this renderer's size."""
+        from pyrender.constants import RenderFlags
         renderer = self._renderer
         if renderer.viewport_width != self.width or renderer.viewport_height != self.height:
             renderer.viewport_width, renderer.viewport_height = self.width, self.height
         camera_node.camera.aspectRatio = self.width / self.height
-        color, _ = renderer.render(self.scene, flags=self._flags)
+        inner = renderer._renderer
+        if self._lean is not None and self._lean.valid_for(inner):
+            renderer._platform.make_current()
+            inner.viewport_width, inner.viewport_height = self.width, self.height
+            color, _ = self._lean.draw(inner)
+        else:   # the first frame, or another scene drew in this process's context since: pyrender's own pass
+            color, _ = renderer.render(self.scene, flags=self._flags)
+            self._lean = _LeanForwardPass(inner, self.scene, self._flags | RenderFlags.OFFSCREEN) if self.lean else None
         return np.ascontiguousarray(color[..., :3])
