@@ -10,3 +10,5 @@ au_extractor:
     normalize: false                # online per-AU normalization (thesis 5.2.2)
     normalize_warmup_frames: 30
     neutral_image: ''               # a neutral photo of the subject for the chin (AU17); '' = the stream's own
+    image_queue_depth: 1            # camera frames held while one is read (best effort, keep last): 1 = always the
+                                    # newest; a deeper queue makes a busy extractor read old frames late

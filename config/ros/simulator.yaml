@@ -12,6 +12,10 @@ simulator:
     frame_id: head
     max_sim_time: 0.0        # stop after this much simulation time (s); 0 = never
     wait_for_subscribers: 0  # start simulation time once face/image has this many subscribers; 0 = at once
+    catch_up_slots: 1        # a frame made late (the face thread behind the clock) gets the solver iterations of up
+                             # to this many frame slots, so that the skin relaxes at its rate in simulation time.
+                             # 1: one slot's. With 3 a face thread that fell behind spent its time catching up and
+                             # rendered less (benchmarks/graph.py, 2 cores: 7.8 faces/s with 3, 13.9 with 1)
 reflex_controller:
   ros__parameters:
     # kp, kd: the reflex gains default to config/neck/controller.yaml's (reflex: kp, kd), which the offline

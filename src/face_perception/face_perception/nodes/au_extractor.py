@@ -12,7 +12,7 @@ Per-face publishers appear with a face and go when the tracker drops it.
 import numpy as np
 from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
-from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos import QoSProfile, qos_profile_sensor_data
 from sensor_msgs.msg import Image, JointState
 
 from face_perception import rep155
@@ -35,7 +35,8 @@ class AUExtractorNode(Node):
         # face_id with id, max_faces per frame, face_retention_frames unseen keeping the id, rep155 output,
         # online normalize, neutral_image: a neutral photo for the chin (AU17), '' = the stream's own)
         ros_lifecycle.declare_defaults(self, 'face_selection', 'face_id', 'max_faces', 'face_retention_frames',
-                                       'rep155', 'normalize', 'normalize_warmup_frames', 'neutral_image')
+                                       'rep155', 'normalize', 'normalize_warmup_frames', 'neutral_image',
+                                       'image_queue_depth')
         selection = self.get_parameter('face_selection').value
         if selection not in FACE_SELECTIONS:
             raise ValueError(f'parameter face_selection must be one of {FACE_SELECTIONS}, got {selection!r}')
@@ -50,8 +51,12 @@ class AUExtractorNode(Node):
                            if self.get_parameter('normalize').value else None)
         self.au_publisher = self.create_publisher(JointState, 'face/action_units', 10)
         self.pose_publisher = self.create_publisher(PoseStamped, 'face/head_pose', 10)
-        self.subscription = self.create_subscription(Image, 'camera/image_raw', self.image_callback,
-                                                     qos_profile_sensor_data)
+        depth = int(self.get_parameter('image_queue_depth').value)
+        if depth < 1:
+            raise ValueError(f'parameter image_queue_depth must be >= 1, got {depth}')
+        camera_qos = QoSProfile(depth=depth, reliability=qos_profile_sensor_data.reliability,
+                                durability=qos_profile_sensor_data.durability, history=qos_profile_sensor_data.history)
+        self.subscription = self.create_subscription(Image, 'camera/image_raw', self.image_callback, camera_qos)
         self.frames = self.faces = 0
         self.hri = None
         if self.get_parameter('rep155').value:

@@ -9,8 +9,8 @@ skin as a TRIANGLE_LIST marker. At `skeleton_rate_hz` the physics thread also pu
 a MarkerArray with C7..C1 and the skull posed by the joint state it has just published (same stamp,
 frame `frame_id`; the geometry is neck_controller.skeleton). Both markers are built only while something
 subscribes to them. The face solve's numba kernels release the GIL (its sparse solve does not), so the two
-threads use more than one core; when the face thread falls behind, it merges frame slots (one render,
-their solver iterations) and the physics stays in real time.
+threads use more than one core; when the face thread falls behind, it skips frame slots (its next frame gets
+the solver iterations of up to `catch_up_slots` of them) and the physics stays in real time.
 """
 import threading
 import time
@@ -31,9 +31,6 @@ from neuroface import ros_lifecycle, stamps
 from neuroface.ros_messages import named_vector, rgb_to_image, vector_values
 
 
-MAX_MERGED_SLOTS = 3  # a late face frame catches up the solver iterations of at most this many slots
-
-
 class Simulator(Node):
 
     def __init__(self):
@@ -42,7 +39,7 @@ class Simulator(Node):
         # wall-clock pacing, render size, RViz marker rates, marker frame, stop time, subscribers to wait for)
         ros_lifecycle.declare_defaults(self, 'frame_rate_hz', 'chunk_s', 'real_time_factor', 'render_size',
                                        'mesh_rate_hz', 'skeleton_rate_hz', 'frame_id', 'max_sim_time',
-                                       'wait_for_subscribers')
+                                       'wait_for_subscribers', 'catch_up_slots')
         self.frame_rate = self._positive('frame_rate_hz')
         self.chunk = self._positive('chunk_s')
         self.real_time_factor = self.get_parameter('real_time_factor').value
@@ -58,6 +55,9 @@ class Simulator(Node):
         self.frame_id = self.get_parameter('frame_id').value
         self.max_sim_time = self.get_parameter('max_sim_time').value
         self.wait_for_subscribers = int(self.get_parameter('wait_for_subscribers').value)
+        self.catch_up_slots = int(self.get_parameter('catch_up_slots').value)
+        if self.catch_up_slots < 1:
+            raise ValueError(f'parameter catch_up_slots must be >= 1, got {self.catch_up_slots}')
         if self.wait_for_subscribers < 0:
             raise ValueError(f'parameter wait_for_subscribers must be >= 0, got {self.wait_for_subscribers}')
 
@@ -202,7 +202,7 @@ class Simulator(Node):
                 head_rotation = self.head_rotation
                 self.tick.notify_all()
             stamp = stamps.from_seconds(sim_time)
-            self.sim.face_step(activation, frames=min(1 + behind, MAX_MERGED_SLOTS))
+            self.sim.face_step(activation, frames=min(1 + behind, self.catch_up_slots))
             image = self.sim.render(head_rotation)
             self.image_publisher.publish(rgb_to_image(image, source_stamp or stamp, self.frame_id))
             self.frames_rendered += 1
