@@ -10,5 +10,6 @@ au_extractor:
     normalize: false                # online per-AU normalization (thesis 5.2.2)
     normalize_warmup_frames: 30
     neutral_image: ''               # a neutral photo of the subject for the chin (AU17); '' = the stream's own
-    image_queue_depth: 1            # camera frames held while one is read (best effort, keep last): 1 = always the
-                                    # newest; a deeper queue makes a busy extractor read old frames late
+    image_queue_depth: 2            # camera frames held while one is read (best effort, keep last): the newest
+                                    # two. Deeper (the sensor-data QoS keeps 5), a busy extractor reads old frames
+                                    # late; 1 drops a frame at any hiccup (tests/launch: one AU vector per frame)
