@@ -62,7 +62,7 @@ fi
 msgs_stamp=".venv/.neuroface_msgs.sha256"
 msgs_want="$(cat src/neuroface_msgs/CMakeLists.txt src/neuroface_msgs/package.xml src/neuroface_msgs/msg/*.msg | sha256sum | cut -d' ' -f1)"
 if [ "$(cat "$msgs_stamp" 2>/dev/null)" != "$msgs_want" ] || ! "$VPY" -c 'import neuroface_msgs.msg' 2>/dev/null; then
-  say "building the message package neuroface_msgs (about 30 s)"
+  say "building the message package neuroface_msgs (about 15 s)"
   # the wheels' exported CMake targets name the Python and numpy include folders of the machine that built
   # them (/opt/python/cp311-cp311/...); point them at this venv's
   PYINC="$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"

@@ -482,7 +482,6 @@ class FaceRenderer:
 
     def _draw(self, camera_node):
         """The scene as it stands, through `camera_node` (the scene's main camera), at this renderer's size."""
-        from pyrender.constants import RenderFlags
         renderer = self._renderer
         if renderer.viewport_width != self.width or renderer.viewport_height != self.height:
             renderer.viewport_width, renderer.viewport_height = self.width, self.height
@@ -493,6 +492,7 @@ class FaceRenderer:
             inner.viewport_width, inner.viewport_height = self.width, self.height
             color, _ = self._lean.draw(inner)
         else:   # the first frame, or another scene drew in this process's context since: pyrender's own pass
+            from pyrender.constants import RenderFlags
             color, _ = renderer.render(self.scene, flags=self._flags)
             self._lean = _LeanForwardPass(inner, self.scene, self._flags | RenderFlags.OFFSCREEN) if self.lean else None
         return np.ascontiguousarray(color[..., :3])
