@@ -37,4 +37,9 @@ eyes:
   pupil: [12, 10, 10]
 mouth:
   cavity: [45, 15, 18]
+  # the cavity: an ellipsoid about the mouth centre, its front 2 cm behind the lips. At 0.9 cm (sessions 1-15) a
+  # jaw opened past about 8 degrees pulled the lower lip back through it and the dark cavity covered the lower
+  # lip's upper half and the mouth corners, and hid the lower teeth.
+  cavity_semi_axes_cm: [3.0, 2.6, 2.2]
+  cavity_offset_cm: [0.0, -0.6, -4.2]
   teeth: [235, 230, 210]

@@ -287,8 +287,8 @@ class FaceRenderer:
         mouth = model.rest_skin[[13, 14, 78, 308]]
         centre = mouth[:2].mean(axis=0)
         cavity = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
-        cavity.apply_scale([2.6, 2.2, 2.0])
-        cavity.apply_translation(centre + np.array([0, -0.6, -2.9]))   # front 0.9 cm behind the lips: skin pulled back never meets it
+        cavity.apply_scale(cfg['mouth']['cavity_semi_axes_cm'])
+        cavity.apply_translation(centre + np.asarray(cfg['mouth']['cavity_offset_cm'], float))
         cavity.visual.vertex_colors = np.r_[cfg['mouth']['cavity'], 255]
         scene.add_node(pyrender.Node(mesh=pyrender.Mesh.from_trimesh(cavity, smooth=True)), parent_node=self.head)
         teeth_color = np.r_[cfg['mouth']['teeth'], 255]
