@@ -270,14 +270,10 @@ def extracted(model):
     return aus, aus(neutral_activation())
 
 
-# Fear's brows with the fold shading (session 9): our extractor reads AU01 +.089 and AU02 +.085 (it read
-# about .2 / .1 without), where OpenFace reads +2.1 / +2.1 (benchmarks/face_reader.py).  Our extractor is the
-# reader at fault here (issue 16); the xfail is strict, so a change that restores the reading is noticed.
-_FEAR_BROWS = pytest.mark.xfail(strict=True, reason='our extractor reads fear AU01/AU02 under .1 over neutral '
-                                'with fold shading; OpenFace reads over 2 (docs/face.md, session 9)')
-
-
-@pytest.mark.parametrize('expression', [pytest.param(e, marks=_FEAR_BROWS) if e == 'fear' else e for e in SIGNATURES])
+# Fear failed here from session 9 to 15 (an xfail): our extractor read its brows under .1 over neutral with the
+# fold shading (session 15's face: AU02 +.08, AU01 +.57), where OpenFace reads over 2. With session 16's mouth (the
+# corners held as the jaw opens) it reads AU02 +.11, AU01 +.63: AU02 passes by .01.
+@pytest.mark.parametrize('expression', list(SIGNATURES))
 def test_expression_presets_show_facs_signature(extracted, expression):
     from face_sim.expressions import expression_activation
     aus, neutral = extracted

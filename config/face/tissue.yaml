@@ -29,8 +29,13 @@ springs:                   # uni-axial spring constants c_j (A.5), force units p
   dermal_fascia_shear: 0.8
   fascia_skull: 1.6            # fascia to skull (SMAS attachment), same node
   fascia_skull_shear: 0.4
-  lip_skull_factor: 0.35       # lips are held to the teeth loosely
-  lip_membrane_gain: 4.0       # membrane weight x (1 + gain) over the lips and mouth corners (anti-folding)
+  lip_skull_factor: 0.35       # the upper lip is held to the teeth loosely ...
+  lower_lip_skull_factor: 1.0  # ... the lower lip (jaw weight over .5) as firmly as the skin around it: at .35 a
+                               # smile pulled it up with the corners (zygomaticus 1: +.6 cm) and an open jaw barely
+                               # opened a laughing mouth (jaw .5 + zygomaticus: .3 cm between the lips, 1.3 without)
+  lip_membrane_gain: 2.0       # membrane weight x (1 + gain) over the lips and mouth corners (anti-folding); at 4
+                               # (sessions 9-15) the stiff lip ring pulled the corners in and thickened the lips
+                               # when the jaw opened (the "pout" of laughing transfers)
 muscle_layer_share: [0.3, 0.3, 0.4]   # muscle force on epidermis, dermal-fatty, fascia (insertion in the dermis)
 anti_inversion:                # projection after each iteration of a settle, the last of a frame (position-based)
   min_area_ratio: 0.15         # an epidermis triangle whose area (signed, about its rest normal) falls below
@@ -86,3 +91,5 @@ jaw:
   ramus_slope: 1.0
   ramus_start_x: 2.8
   band_cm: 0.6
+  corner_weight: 0.0           # the mouth corners' skull layer stays with the skull (was .5-.6 from the split):
+  corner_radius_cm: 1.0        # opening the jaw pulled them .7 cm down (jaw .5), and OpenFace read lip stretch

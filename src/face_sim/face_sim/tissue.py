@@ -11,7 +11,7 @@ from cholespy import CholeskySolverD, MatrixType
 
 from .anti_inversion import anti_invert, node_limit_ratio, prism_fix
 from .constraints import enforce_constraints
-from .mesh import (LEFT_EYE, LOWER_INNER_LIP, N_LANDMARKS, RIGHT_EYE, UPPER_INNER_LIP, INNER_LIPS,
+from .mesh import (LEFT_EYE, LOWER_INNER_LIP, MOUTH_CORNERS, N_LANDMARKS, RIGHT_EYE, UPPER_INNER_LIP, INNER_LIPS,
                    build_surface)
 from .muscles import ACTUATOR_NAMES, N_MUSCLES, MuscleSet, load_muscle_config
 from .tissue_forces import membrane_rhs, muscle_rhs, spring_rhs, volume_rhs
@@ -88,8 +88,8 @@ class FaceModel:
         self.rest_skull = depth(layers['skull_depth'])
         self.skull_normals = normals.copy()
 
-        self._build_springs(cfg['springs'])
         self._build_jaw(cfg['jaw'])
+        self._build_springs(cfg['springs'])
         self.muscles = MuscleSet(muscle_config or load_muscle_config(), self.rest[2 * n:], rest_skin, normals, self.lid_weight)
         # eyeball non-penetration: every node near an eye stays outside the rendered eyeball (plus a gap
         # that shrinks with depth), or, if it starts closer (the canthi), outside its rest distance
@@ -307,7 +307,8 @@ class FaceModel:
         nodes = np.arange(n)
         skull_base = 3 * n
         lip = self.lip_weight
-        skull_k = 1.0 - (1.0 - k['lip_skull_factor']) * lip
+        lip_factor = np.where(self.jaw_weight > 0.5, k['lower_lip_skull_factor'], k['lip_skull_factor'])
+        skull_k = 1.0 - (1.0 - lip_factor) * lip
         skull_k = skull_k * (1.0 - self.lid_weight)   # lids float over the eyeball
         for upper, lower, kv, kshear in ((0, n, k['epidermis_dermal'], k['epidermis_dermal_shear']),
                                          (n, 2 * n, k['dermal_fascia'], k['dermal_fascia_shear']),
@@ -373,6 +374,12 @@ class FaceModel:
         w = np.where(near_mouth & (np.abs(x) < 2.6), _smoothstep((mouth_y - canonical_y) / soft + 0.5), w)
         w[LOWER_INNER_LIP] = 1.0
         w[UPPER_INNER_LIP] = 0.0
+        # the modiolus: around each mouth corner the skull layer rides the jaw by `corner_weight`, blended in
+        # over a Gaussian of `corner_radius_cm` cut at 3 of them (the corners are held by the muscles that meet there)
+        for corner in MOUTH_CORNERS:
+            distance = np.linalg.norm(rest - rest[corner], axis=1) / jaw['corner_radius_cm']
+            near = np.where(distance < 3.0, np.exp(-0.5 * distance ** 2), 0.0)
+            w = w + (jaw['corner_weight'] - w) * near
         self.jaw_weight = w
         self.jaw_pivot = np.asarray(jaw['pivot'], dtype=float)
         self.jaw_cfg = jaw
