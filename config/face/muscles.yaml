@@ -9,6 +9,9 @@
 #              on the lid region (tissue.yaml eyes.lid_ellipse); `upper_weight`: the weight of the ring's
 #              part above the centre (the orbital orbicularis lifts the cheek in AU06; pulling the brow down
 #              as well, it shut the eye at .5).
+# Upper-lip elevators (session 16): levator labii superioris 7.5 (was 2.4) and zygomaticus minor 5.4 (was 1.8). With
+# the jaw open the weaker pair hardly lifted the lip (levator labii .4 at jaw .5: +.05 cm), and OpenFace read no AU10
+# in any transferred smile (WolfgangLanger, both halves: AU10 r -.26, now .66).
 # The activation vector is these muscles in file order, each pair as _L then _R, then jaw_rotation,
 # jaw_slide, jaw_twist.
 muscles:
@@ -33,9 +36,9 @@ muscles:
   - {name: levator_labii_superioris_alaeque_nasi, type: linear, aus: [AU09], attachment: {landmark: 133, offset: [0.7, -0.3, 0.0], depth: 0.5},
      insertion: {landmark: 37, offset: [0.0, 0.3, 0.0]}, width: 1.0, reach: 0.3, force: 6.0}
   - {name: levator_labii_superioris, type: linear, aus: [AU10], attachment: {landmark: 119, offset: [0.2, 0.0, 0.0], depth: 0.6},
-     insertion: {landmark: 39, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.25, force: 2.4}
+     insertion: {landmark: 39, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.25, force: 7.5}
   - {name: zygomaticus_minor, type: linear, aus: [AU10, AU11], attachment: {landmark: 117, offset: [0.0, -0.3, 0.0], depth: 0.6},
-     insertion: {landmark: 40, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.25, force: 1.8}
+     insertion: {landmark: 40, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.25, force: 5.4}
   - {name: zygomaticus_major, type: linear, aus: [AU12, AU06], attachment: {landmark: 227, offset: [0.6, 0.0, 0.8], depth: 0.6},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 6.5}
   - {name: levator_anguli_oris, type: linear, aus: [AU12, AU13], attachment: {landmark: 203, offset: [0.0, 0.4, 0.0], depth: 0.6},
