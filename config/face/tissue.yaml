@@ -56,6 +56,8 @@ skull:
   min_gap_fascia: 0.05         # non-penetration: nodes stay this far above the skull surface
   min_gap_dermal: 0.12
   min_gap_epidermis: 0.2
+  lip_slide: 0.0               # 0: every node's plane along its rest normal; 1: the lips' planes face forward and
+                               # they slide over the teeth (smiles then bare the teeth; not on yet: docs/face.md, session 16)
 solver:
   iterations_per_frame: 4      # local/global iterations per video frame, warm-started
   settle_iterations: 200       # for still images

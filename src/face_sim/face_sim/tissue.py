@@ -150,6 +150,14 @@ class FaceModel:
         self.chebyshev_rho_step = float(cfg['solver']['chebyshev_rho_step'])
         self.min_gap_now = self.min_gap * 0.5
         self.has_skull = self.lid_weight < 0.5      # the lids float over the eyeball, not over bone
+        # `skull.lip_slide` 0..1: the lips' non-penetration plane turned from their rest normal (which curls into
+        # the mouth at the free edges and holds a raised lip's edge down) toward the face's forward axis, so that
+        # they slide up and down over the teeth (docs/face.md, session 16: measured, off)
+        slide = float(sk['lip_slide']) * self.lip_weight[:, None]
+        self.constraint_normals = self.skull_normals
+        if slide.any():
+            forward = (1 - slide) * self.skull_normals + slide * np.array([0.0, 0.0, 1.0])
+            self.constraint_normals = forward / np.linalg.norm(forward, axis=1, keepdims=True)
         self.shown_min_area_ratio = float(ai['shown_min_area_ratio'])
         self.rounds, self.shown_rounds = int(ai['rounds']), int(ai['shown_rounds'])
         self.shown_carry, self.shown_carry_band = float(ai['shown_carry']), float(ai['shown_carry_band'])
@@ -406,6 +414,7 @@ class FaceModel:
         moved = self.rest_skull @ R.T + t
         self.skull = (1 - w) * self.rest_skull + w * moved
         self.skull_normal_now = (1 - w) * self.skull_normals + w * (self.skull_normals @ R.T)
+        self.constraint_normal_now = (1 - w) * self.constraint_normals + w * (self.constraint_normals @ R.T)
         self._jaw = (R, t)
         wt = self.jaw_weight[self.triangles].mean(axis=1)[:, None]
         ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
@@ -437,7 +446,7 @@ class FaceModel:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
             self._apply_blink(x_new, blink)
-            enforce_constraints(x_new, self.skull, self.skull_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
+            enforce_constraints(x_new, self.skull, self.constraint_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
                        self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, self.sphere_eye, n)
             # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
             # only the frame's final iterate needs it (the next frame starts from it)
