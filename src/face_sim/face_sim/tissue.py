@@ -414,7 +414,9 @@ class FaceModel:
         moved = self.rest_skull @ R.T + t
         self.skull = (1 - w) * self.rest_skull + w * moved
         self.skull_normal_now = (1 - w) * self.skull_normals + w * (self.skull_normals @ R.T)
-        self.constraint_normal_now = (1 - w) * self.constraint_normals + w * (self.constraint_normals @ R.T)
+        self.constraint_normal_now = self.skull_normal_now
+        if self.constraint_normals is not self.skull_normals:
+            self.constraint_normal_now = (1 - w) * self.constraint_normals + w * (self.constraint_normals @ R.T)
         self._jaw = (R, t)
         wt = self.jaw_weight[self.triangles].mean(axis=1)[:, None]
         ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
