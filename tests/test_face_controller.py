@@ -104,6 +104,23 @@ def test_generation_resumes_without_duplicates(tmp_path, ray_loopback):
     assert np.all(after['iterations'] % 20 == 0) and np.all((after['iterations'] >= 20) & (after['iterations'] <= cap))
     with pytest.raises(ValueError, match='seed'):
         generate(folder, count=6, seed=4, workers=1, width=192, height=192, progress=False, chunk=3)
+    # the stored features label the samples again: with the mapping they were made with, the same AUs
+    from face_controller.dataset import relabel
+    from face_perception.action_units import AUMapping
+    assert meta['label_mapping'] in ('people', 'renders') and after['features'].shape[0] == 6
+    assert np.isnan(after['features'][~after['success']]).all() and np.isfinite(after['features'][after['success']]).all()
+    same = relabel(after, AUMapping.for_domain(meta['label_mapping']), meta['au_names'])
+    np.testing.assert_array_equal(same['aus'], after['aus'])
+    other = relabel(after, AUMapping.for_domain({'people': 'renders', 'renders': 'people'}[meta['label_mapping']]),
+                    meta['au_names'])
+    assert np.abs(other['aus'] - after['aus']).max() > 0.05
+
+
+def test_relabel_refuses_a_data_set_without_features():
+    from face_controller.dataset import relabel
+    from face_perception.action_units import AUMapping
+    with pytest.raises(ValueError, match='old_ds stores no extractor features'):
+        relabel(_synthetic_data(20), AUMapping.for_domain('people'), list(AU_NAMES), 'old_ds')
 
 
 def test_generation_refuses_to_resume_under_other_config(tmp_path, monkeypatch, ray_loopback):
@@ -251,3 +268,16 @@ def test_evaluate_reports_mse_skill_and_the_neutral_baseline(tmp_path, asset):
         # both frames were detected, so the skill is exactly 1 - MSE / the baseline's MSE (up to rounding)
         assert scored['skill'] == pytest.approx(1 - scored['mean_mse'] / baseline, abs=0.01)
     assert report['overall_mean_skill_normalized_with_jaw'] == entry['normalized_with_jaw']['skill']
+
+
+def test_renders_are_read_back_with_the_mapping_the_network_was_trained_on():
+    from face_controller.face_pipeline import label_mapping
+    from face_perception.action_units import AUMapping
+    from neuroface.paths import load_config
+    configured = load_config('face_controller/generation.yaml')['label_mapping']
+    other = {'people': 'renders', 'renders': 'people'}[configured]
+    net = ExpressionNetwork([(np.zeros((17, 2)), np.zeros(2))], np.zeros(17), np.ones(17), ['a', 'b'], list(AU_NAMES),
+                            metadata={'label_mapping': other})
+    assert label_mapping(net).terms == AUMapping.for_domain(other).terms
+    assert label_mapping(ExpressionNetwork([(np.zeros((17, 2)), np.zeros(2))], np.zeros(17), np.ones(17), ['a', 'b'],
+                                           list(AU_NAMES))).terms == AUMapping.for_domain(configured).terms

@@ -10,6 +10,9 @@ Format (a folder):
       intensity (n,)       the sample's s
       activations (n, 55)  52 muscles + jaw_rotation, jaw_slide, jaw_twist (ACTUATOR_NAMES order)
       aus (n, 17)          AU intensities (0-5) extracted from the render; 0 where success is 0
+      features (n, F)      our extractor's raw features of the render (NaN where success is 0), so that
+                           a data set can be labelled again with another AU mapping (`relabel`)
+      feature_names (F,)   their names, the same in every chunk
       pose (n, 3)          extracted head pose (rad)
       success (n,) bool    a face was detected in the render
       inverted (n,) int    inverted elements of the settled face (FaceModel.inverted_elements);
@@ -66,6 +69,7 @@ class _Worker:
         drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
                  for i in range(start, stop)}
         results, inverted, iterations = {}, {}, {}
+        feature_names = pipeline.feature_names
         pipeline.model.reset()  # every chunk starts from rest: a resumed chunk equals an uninterrupted one
         # solving similar activations one after another makes each warm start close to its equilibrium
         for i in sorted(drawn, key=lambda k: drawn[k][0].sum()):
@@ -82,7 +86,12 @@ class _Worker:
                                ('success', result.success), ('inverted', inverted[i]),
                                ('iterations', iterations[i])):
                 rows[key].append(value)
-        return {k: np.array(v) for k, v in rows.items()}
+        features = np.full((stop - start, len(feature_names)), np.nan)
+        for row, i in enumerate(range(start, stop)):
+            if results[i].success:
+                features[row] = [results[i].features[n] for n in feature_names]
+        return {**{k: np.array(v) for k, v in rows.items()}, 'features': features,
+                'feature_names': np.array(feature_names)}
 
 
 def _write_chunk(job, rows):
@@ -146,7 +155,9 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     todo = [c for c in chunks if not _chunk_path(folder, c).is_file()]
     from face_controller.face_pipeline import FacePipeline
     probe = FacePipeline.describe()
+    from neuroface.paths import load_config
     metadata.update({'actuator_names': probe['actuator_names'], 'au_names': probe['au_names'],
+                     'label_mapping': load_config('face_controller/generation.yaml')['label_mapping'],
                      'versions': _versions(), 'expressions': list(EXPRESSIONS)})
     meta_path.write_text(json.dumps(metadata, indent=1))
     jobs = [(str(folder), c, chunk, seed, count) for c in todo]
@@ -177,9 +188,14 @@ def load(folder):
     if not paths:
         raise FileNotFoundError(f'{folder}: no data chunks (run `neuroface generate {folder}`)')
     parts = [dict(np.load(p, allow_pickle=False)) for p in paths]
+    names = [tuple(p.pop('feature_names', ())) for p in parts]
+    if len(set(names)) > 1:
+        raise ValueError(f'{folder}: its chunks record different feature names (made by different extractors)')
     data = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    if names[0]:
+        data['feature_names'] = np.array(names[0])
     order = np.argsort(data['index'])
-    data = {k: v[order] for k, v in data.items()}
+    data = {k: (v if k == 'feature_names' else v[order]) for k, v in data.items()}
     if len(np.unique(data['index'])) != len(data['index']):
         raise ValueError(f'{folder}: duplicate sample indices in chunks')
     data['success'] = data['success'].astype(bool)
@@ -188,3 +204,20 @@ def load(folder):
     if 'iterations' not in data:  # ... nor the tissue iterations of each sample's settle
         data['iterations'] = np.zeros(len(data['index']), dtype=np.int64)
     return data
+
+
+def relabel(data, mapping, au_names, folder='the data set'):
+    """`data` with its `aus` read again from the stored features with another AU mapping (an AUMapping:
+    e.g. after the mapping was refitted, without rendering the samples again)."""
+    if 'features' not in data:
+        raise ValueError(f'{folder} stores no extractor features (made by an older neuroface): '
+                         'generate it again to label it with another mapping')
+    names = [str(n) for n in data['feature_names']]
+    missing = sorted(set(mapping.feature_names()) - set(names))
+    if missing:
+        raise ValueError(f'{folder}: the AU mapping reads features the data set lacks: {", ".join(missing[:5])}')
+    aus = np.zeros_like(data['aus'])
+    for row in np.flatnonzero(data['success']):
+        read = mapping(dict(zip(names, data['features'][row])))
+        aus[row] = [read[au] for au in au_names]
+    return {**data, 'aus': aus}

@@ -45,7 +45,7 @@ def run(args):
     from tqdm import tqdm
 
     from face_controller.evaluation import evaluate_set, parse_reader, side_by_side
-    from face_controller.face_pipeline import FacePipeline
+    from face_controller.face_pipeline import FacePipeline, label_mapping
     from face_controller.network import ExpressionNetwork, default_weights_path
     from face_perception.extract_command import extract_rows
     from face_perception.frame_sources import open_source
@@ -54,7 +54,7 @@ def run(args):
     settle_iterations = int(load_config('face_controller/generation.yaml')['settle_iterations'])
     reader = parse_reader(args.reader)   # a missing OpenFace binary is refused before any rendering
     network = ExpressionNetwork.load(args.weights or default_weights_path())
-    pipeline = FacePipeline(256, 256)
+    pipeline = FacePipeline(256, 256, mapping=label_mapping(network))   # read back as its training data was
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     openface = openface_sources(args.inputs, args.aus) if args.aus else {}

@@ -19,25 +19,31 @@ def rendered_neutral_features(model, renderer):
     return neutral_features(render_neutral(model, renderer), 'the rendered neutral face')
 
 
-def label_mapping():
-    """The AU mapping that labels the renders and reads them back (face_controller/generation.yaml)."""
+def label_mapping(network=None):
+    """The AU mapping that labels the renders and reads them back: the one `network`'s training data was
+    labelled with where it records one, else face_controller/generation.yaml's."""
     from neuroface.paths import load_config
-    return AUMapping.for_domain(load_config('face_controller/generation.yaml')['label_mapping'])
+    domain = (network.metadata.get('label_mapping') if network is not None else None) or \
+        load_config('face_controller/generation.yaml')['label_mapping']
+    return AUMapping.for_domain(domain)
 
 
 class FacePipeline:
     """One face model, one renderer (one GL context) and one IMAGE-mode extractor that reads the renders
-    against the face's own neutral render, with the label mapping (`label_mapping`)."""
+    against the face's own neutral render, with `mapping` (default: the label mapping, `label_mapping`)."""
 
-    def __init__(self, width=256, height=256):
+    def __init__(self, width=256, height=256, mapping=None):
         from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
         from face_sim.renderer import FaceRenderer
         from face_sim.tissue import FaceModel
         self.actuator_names, self.muscle_names = list(ACTUATOR_NAMES), list(MUSCLE_NAMES)
         self.model = FaceModel()
         self.renderer = FaceRenderer(width, height, model=self.model)
-        self.extractor = AUExtractor(running_mode='image', mapping=label_mapping(),
-                                     neutral=rendered_neutral_features(self.model, self.renderer))
+        neutral_image = render_neutral(self.model, self.renderer)
+        self.extractor = AUExtractor(running_mode='image', mapping=mapping or label_mapping(),
+                                     neutral=neutral_features(neutral_image, 'the rendered neutral face'))
+        # every feature the extractor reads off a render (the data set stores them all, see dataset.relabel)
+        self.feature_names = sorted(self.extractor.extract(neutral_image).features)
 
     @staticmethod
     def describe():

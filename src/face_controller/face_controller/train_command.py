@@ -10,6 +10,9 @@ def add_arguments(parser):
     parser.add_argument('--seed', type=int, default=None)
     parser.add_argument('--reproduction-weight', type=float, default=None,
                         help='weight of the AU-reproduction loss through the forward model (0: activations only)')
+    parser.add_argument('--label-mapping', choices=('people', 'renders'), default=None,
+                        help='label the samples again from their stored features with this AU mapping '
+                             '(default: the labels they were generated with)')
 
 
 def run(args):
@@ -19,8 +22,17 @@ def run(args):
     from face_controller.dataset import load
     from face_controller.training import plot_convergence, train
     from neuroface.paths import load_config
+    from face_controller.dataset import relabel
+    from face_perception.action_units import AUMapping
     data = load(args.dataset)
     meta = json.loads((Path(args.dataset) / 'metadata.json').read_text())
+    labels = meta.get('label_mapping')   # None: an older data set, labelled with the config of its day
+    if args.label_mapping is not None:
+        try:
+            data = relabel(data, AUMapping.for_domain(args.label_mapping), meta['au_names'], args.dataset)
+        except ValueError as error:
+            raise SystemExit(f'neuroface train: {error}') from None
+        labels = args.label_mapping
     config = load_config('face_controller/network.yaml')
     if args.epochs is not None:
         config['epochs'] = args.epochs
@@ -29,6 +41,8 @@ def run(args):
     if args.reproduction_weight is not None:
         config['reproduction_weight'] = args.reproduction_weight
     network, history = train(data, meta['actuator_names'], meta['au_names'], config, progress=sys.stderr.isatty())
+    if labels is not None:   # transfer and evaluate read the avatar back with the same mapping
+        network.metadata['label_mapping'] = labels
     network.metadata['dataset'] = {'path': str(args.dataset), 'samples': int(len(data['index'])),
                                    'not_detected': int((~data['success']).sum()),
                                    'folded': int((data['inverted'] > 0).sum()), 'seed': meta['seed']}

@@ -103,6 +103,10 @@ class AUMapping:
             entry = config['aus'][au]
             self.terms[au] = (float(entry.get('offset', 0.0)), dict(entry['features']))
 
+    def feature_names(self):
+        """The features any of its AUs reads."""
+        return {name for _, weights in self.terms.values() for name in weights}
+
     def __call__(self, features):
         aus = {}
         for au, (offset, weights) in self.terms.items():

@@ -122,7 +122,7 @@ class Transfer:
         # solve both release the GIL, so reading frame i overlaps solving frame i + 1.
         from face_controller.face_pipeline import label_mapping
         from face_perception.extractor import AUExtractor
-        render_mapping = label_mapping()   # the mapping the network's training renders were read with
+        render_mapping = label_mapping(self.network)   # the mapping its training renders were read with
         reader = AUExtractor(running_mode='image' if still else 'video', neutral=self.neutral_features,
                              mapping=render_mapping)
         with reader, ThreadPoolExecutor(max_workers=1) as worker:  # one worker: frames read in order
