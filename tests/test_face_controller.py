@@ -169,6 +169,16 @@ def test_training_learns_and_saves_reproducibly(tmp_path):
     np.testing.assert_allclose(twin.forward(x), network.forward(x), atol=1e-6)  # same seed, same weights
     plot_convergence(history, tmp_path / 'c.png')
     assert (tmp_path / 'c.png').stat().st_size > 1000
+    # an ensemble's output is its members' mean, and it saves and loads as one weight file
+    other, _ = train(data, ACTUATOR_NAMES, AU_NAMES, {**config, 'seed': 1}, progress=False)
+    ensemble = ExpressionNetwork.ensemble([network, other])
+    np.testing.assert_allclose(ensemble.forward(x), (network.forward(x) + other.forward(x)) / 2)
+    assert ensemble.metadata['ensemble_seeds'] == [0, 1]
+    ensemble.save(tmp_path / 'ensemble.npz')
+    np.testing.assert_allclose(ExpressionNetwork.load(tmp_path / 'ensemble.npz').forward(x), ensemble.forward(x))
+    narrower = ExpressionNetwork(other.members[0], other.au_low + 0.1, other.au_high, other.output_names, AU_NAMES)
+    with pytest.raises(ValueError, match='share their AU range'):
+        ExpressionNetwork.ensemble([network, narrower])
 
 
 def _max_squared_aus(activations):
@@ -281,3 +291,41 @@ def test_renders_are_read_back_with_the_mapping_the_network_was_trained_on():
     assert label_mapping(net).terms == AUMapping.for_domain(other).terms
     assert label_mapping(ExpressionNetwork([(np.zeros((17, 2)), np.zeros(2))], np.zeros(17), np.ones(17), ['a', 'b'],
                                            list(AU_NAMES))).terms == AUMapping.for_domain(configured).terms
+
+
+def test_au_range_can_anchor_zero_at_the_neutral_samples():
+    from face_controller.training import au_range
+    rng = np.random.default_rng(0)
+    aus = rng.uniform(0, 4, (200, 3))
+    labels = np.array(['neutral'] * 20 + ['joy'] * 180)
+    aus[:20] = [1.0, 2.0, 0.5] + rng.normal(0, 0.01, (20, 3))   # a reader whose neutral render is not at 0
+    low, high = au_range(aus, labels, 'min')
+    np.testing.assert_allclose(low, aus.min(axis=0))
+    low, high = au_range(aus, labels, 'neutral')
+    np.testing.assert_allclose(low, [1.0, 2.0, 0.5], atol=0.01)
+    np.testing.assert_allclose(high, aus.max(axis=0))
+    with pytest.raises(ValueError, match='2 near-neutral samples'):
+        au_range(aus[18:], labels[18:], 'neutral')
+    with pytest.raises(ValueError, match="au_low .* 'min' or 'neutral'"):
+        au_range(aus, labels, 'median')
+
+
+def test_train_command_ensembles_and_refuses_to_relabel_without_features(tmp_path, capsys):
+    import argparse
+    from face_controller import train_command
+    folder = tmp_path / 'ds'
+    (folder / 'chunks').mkdir(parents=True)
+    data = _synthetic_data(60)
+    np.savez(folder / 'chunks' / 'chunk_00000.npz', label=np.array(['joy'] * 60), inverted=np.zeros(60, int),
+             pose=np.zeros((60, 3)), iterations=np.full(60, 20), **data)
+    (folder / 'metadata.json').write_text(json.dumps({'seed': 0, 'actuator_names': list(ACTUATOR_NAMES),
+                                                      'au_names': list(AU_NAMES), 'label_mapping': 'people'}))
+    parser = argparse.ArgumentParser()
+    train_command.add_arguments(parser)
+    out = tmp_path / 'net' / 'n.npz'
+    train_command.run(parser.parse_args([str(folder), '-o', str(out), '--members', '2', '--epochs', '2']))
+    network = ExpressionNetwork.load(out)
+    assert len(network.members) == 2 and network.metadata['ensemble_seeds'] == [1, 2]
+    assert network.metadata['label_mapping'] == 'people'
+    with pytest.raises(SystemExit, match='stores no extractor features'):
+        train_command.run(parser.parse_args([str(folder), '-o', str(out), '--label-mapping', 'renders']))

@@ -11,3 +11,10 @@ seed: 1
 # muscle mixes that make an expression it prefers the ones whose render reads back as the input.
 reproduction_weight: 10.0
 forward_hidden_layers: [100, 100]
+# What a network input of 0 stands for: 'min', the data set's lowest reading of each AU (the thesis), or
+# 'neutral', the median reading of its near-neutral samples (0 = the face at rest, as a source's per-video
+# minimum is its person at rest). Measured on WolfgangLanger (docs/face.md, session 17): 'neutral' helped on
+# the lip_slide face (OpenFace median .49/.39/.43 -> .60/.43/.50 over seeds 1-3) and not on this face (.40 -> .27).
+au_low: min
+# Networks trained with seeds seed, seed + 1, ... whose mean output is shipped (`neuroface train --members`).
+ensemble_members: 1

@@ -2,7 +2,10 @@
 
 Training uses PyTorch; inference uses the saved weights in numpy (~30 us per sample, no torch
 import in the nodes). The weight file (.npz) holds the layers, the per-AU normalization range of
-the training set, the output names and the training metadata.
+the training set, the output names and the training metadata. A network may be an ensemble of
+members trained alike with other seeds (`ensemble`): its output is their mean (one training run's
+quirks are larger than two readings of the same transfer differ; docs/perception.md); member 0's
+layers keep the single network's keys, the others' are m{j}_w{i}, m{j}_b{i}.
 """
 import json
 from pathlib import Path
@@ -15,8 +18,9 @@ AUXILIARY = 'auxiliary'
 
 
 class ExpressionNetwork:
-    def __init__(self, layers, au_low, au_high, output_names, au_names, metadata=None):
-        self.layers = [(np.asarray(w, np.float64), np.asarray(b, np.float64)) for w, b in layers]
+    def __init__(self, layers, au_low, au_high, output_names, au_names, metadata=None, more_members=()):
+        self.members = [[(np.asarray(w, np.float64), np.asarray(b, np.float64)) for w, b in member]
+                        for member in (layers, *more_members)]
         self.au_low, self.au_high = np.asarray(au_low), np.asarray(au_high)
         self.output_names = list(output_names)
         self.au_names = list(au_names)
@@ -29,17 +33,36 @@ class ExpressionNetwork:
             raise FileNotFoundError(f'{path}: no such network weight file (train one with `neuroface train`)')
         with np.load(path, allow_pickle=False) as data:
             count = int(data['n_layers'])
-            layers = [(data[f'w{i}'], data[f'b{i}']) for i in range(count)]
-            return cls(layers, data['au_low'], data['au_high'], [str(n) for n in data['output_names']],
-                       [str(n) for n in data['au_names']], json.loads(str(data['metadata'])))
+            members = int(data['n_members']) if 'n_members' in data else 1
+            prefixes = [''] + [f'm{j}_' for j in range(1, members)]
+            layers = [[(data[f'{p}w{i}'], data[f'{p}b{i}']) for i in range(count)] for p in prefixes]
+            return cls(layers[0], data['au_low'], data['au_high'], [str(n) for n in data['output_names']],
+                       [str(n) for n in data['au_names']], json.loads(str(data['metadata'])), layers[1:])
+
+    @classmethod
+    def ensemble(cls, networks):
+        """One network whose output is the mean of `networks`' (trained on the same data set)."""
+        first = networks[0]
+        for other in networks[1:]:
+            if not (np.array_equal(other.au_low, first.au_low) and np.array_equal(other.au_high, first.au_high)
+                    and other.output_names == first.output_names and other.au_names == first.au_names):
+                raise ValueError('ensemble members must share their AU range and their input and output names')
+        metadata = {**first.metadata, 'ensemble_seeds': [n.metadata.get('seed') for n in networks],
+                    'final_validation_mse_members': [n.metadata.get('final_validation_mse') for n in networks]}
+        members = [m for n in networks for m in n.members]
+        return cls(members[0], first.au_low, first.au_high, first.output_names, first.au_names, metadata, members[1:])
 
     def save(self, path):
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        arrays = {f'w{i}': w for i, (w, _) in enumerate(self.layers)}
-        arrays.update({f'b{i}': b for i, (_, b) in enumerate(self.layers)})
+        arrays = {}
+        for j, member in enumerate(self.members):
+            prefix = f'm{j}_' if j else ''
+            arrays.update({f'{prefix}w{i}': w for i, (w, _) in enumerate(member)})
+            arrays.update({f'{prefix}b{i}': b for i, (_, b) in enumerate(member)})
         partial = path.with_name(path.name + '.part.npz')
-        np.savez(partial, n_layers=len(self.layers), au_low=self.au_low, au_high=self.au_high,
+        np.savez(partial, n_layers=len(self.members[0]), n_members=len(self.members),
+                 au_low=self.au_low, au_high=self.au_high,
                  output_names=np.array(self.output_names), au_names=np.array(self.au_names),
                  metadata=json.dumps(self.metadata), **arrays)
         partial.replace(path)
@@ -49,13 +72,17 @@ class ExpressionNetwork:
         return apply_range(aus, self.au_low, self.au_high)
 
     def forward(self, normalized_aus):
-        """(17,) or (N, 17) normalized AUs -> raw network outputs (same leading shape)."""
-        x = np.asarray(normalized_aus, np.float64) / 5.0
-        for i, (w, b) in enumerate(self.layers):
-            x = x @ w.T + b
-            if i < len(self.layers) - 1:
-                x = np.maximum(x, 0.0)
-        return x
+        """(17,) or (N, 17) normalized AUs -> raw network outputs (same leading shape), the members' mean."""
+        inputs = np.asarray(normalized_aus, np.float64) / 5.0
+        total = 0.0
+        for member in self.members:
+            x = inputs
+            for i, (w, b) in enumerate(member):
+                x = x @ w.T + b
+                if i < len(member) - 1:
+                    x = np.maximum(x, 0.0)
+            total = total + x
+        return total / len(self.members)
 
     def activations(self, normalized_aus):
         """Actuator activations clipped to [0, 1], without the auxiliary output."""

@@ -10,6 +10,12 @@ def add_arguments(parser):
     parser.add_argument('--seed', type=int, default=None)
     parser.add_argument('--reproduction-weight', type=float, default=None,
                         help='weight of the AU-reproduction loss through the forward model (0: activations only)')
+    parser.add_argument('--members', type=int, default=None,
+                        help='train this many networks (seeds seed, seed + 1, ...) and ship their mean '
+                             '(override config/face_controller/network.yaml ensemble_members)')
+    parser.add_argument('--au-low', choices=('min', 'neutral'), default=None,
+                        help="the AU reading the network's 0 stands for: the data set's minimum or its near-neutral "
+                             'samples (override config/face_controller/network.yaml au_low)')
     parser.add_argument('--label-mapping', choices=('people', 'renders'), default=None,
                         help='label the samples again from their stored features with this AU mapping '
                              '(default: the labels they were generated with)')
@@ -20,6 +26,7 @@ def run(args):
     import sys
     from pathlib import Path
     from face_controller.dataset import load
+    from face_controller.network import ExpressionNetwork
     from face_controller.training import plot_convergence, train
     from neuroface.paths import load_config
     from face_controller.dataset import relabel
@@ -38,9 +45,21 @@ def run(args):
         config['epochs'] = args.epochs
     if args.seed is not None:
         config['seed'] = args.seed
+    if args.au_low is not None:
+        config['au_low'] = args.au_low
     if args.reproduction_weight is not None:
         config['reproduction_weight'] = args.reproduction_weight
-    network, history = train(data, meta['actuator_names'], meta['au_names'], config, progress=sys.stderr.isatty())
+    members = int(args.members if args.members is not None else config.get('ensemble_members', 1))
+    if members < 1:
+        raise SystemExit(f'neuroface train: --members / ensemble_members must be >= 1, got {members}')
+    trained = []
+    for k in range(members):
+        network, run_history = train(data, meta['actuator_names'], meta['au_names'],
+                                     {**config, 'seed': int(config['seed']) + k}, progress=sys.stderr.isatty())
+        trained.append(network)
+        if k == 0:
+            history = run_history     # the plot shows the first member's convergence
+    network = ExpressionNetwork.ensemble(trained) if members > 1 else trained[0]
     if labels is not None:   # transfer and evaluate read the avatar back with the same mapping
         network.metadata['label_mapping'] = labels
     network.metadata['dataset'] = {'path': str(args.dataset), 'samples': int(len(data['index'])),

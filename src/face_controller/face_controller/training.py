@@ -12,11 +12,29 @@ from neuroface.paths import load_config
 
 
 def training_arrays(data):
-    """(raw AUs, targets) of the detected samples; targets = activations + auxiliary (intensity)."""
+    """(raw AUs, targets, labels) of the detected samples; targets = activations + auxiliary (intensity)."""
     keep = data['success']
     aus = data['aus'][keep]
     targets = np.hstack([data['activations'][keep], data['intensity'][keep, None]])
-    return aus, targets
+    labels = data['label'][keep] if 'label' in data else np.full(len(aus), '')
+    return aus, targets, labels
+
+
+def au_range(raw_aus, labels, low='min'):
+    """Per-AU (low, high) the network's inputs are scaled by. low 'min': the set's minimum (the thesis);
+    'neutral': the median reading of its near-neutral samples, so that 0 means the face at rest, as the
+    per-video minimum of a source means its person at rest (a reader whose neutral render reads AU05 2.3
+    would otherwise put rest half-way up the range)."""
+    au_low, au_high = fit_range(raw_aus)
+    if low == 'neutral':
+        neutral = raw_aus[labels == 'neutral']
+        if len(neutral) < 5:
+            raise ValueError(f'au_low neutral: the data set has {len(neutral)} near-neutral samples, needs 5 '
+                             '(face_controller/expressions.yaml neutral_share)')
+        au_low = np.median(neutral, axis=0)
+    elif low != 'min':
+        raise ValueError(f"au_low (face_controller/network.yaml) must be 'min' or 'neutral', got {low!r}")
+    return au_low, au_high
 
 
 def train(data, actuator_names, au_names, config=None, progress=True, threads=1):
@@ -27,10 +45,10 @@ def train(data, actuator_names, au_names, config=None, progress=True, threads=1)
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
 
-    raw_aus, targets = training_arrays(data)
+    raw_aus, targets, labels = training_arrays(data)
     if len(raw_aus) < 10:
         raise ValueError(f'only {len(raw_aus)} detected samples: too few to train')
-    au_low, au_high = fit_range(raw_aus)
+    au_low, au_high = au_range(raw_aus, labels, config.get('au_low', 'min'))
     inputs = apply_range(raw_aus, au_low, au_high) / 5.0
     order = rng.permutation(len(inputs))
     n_val = max(1, int(round(len(inputs) * float(config['validation_share']))))
