@@ -12,6 +12,8 @@
 # Upper-lip elevators (session 16): levator labii superioris 7.5 (was 2.4) and zygomaticus minor 5.4 (was 1.8). With
 # the jaw open the weaker pair hardly lifted the lip (levator labii .4 at jaw .5: +.05 cm), and OpenFace read no AU10
 # in any transferred smile (WolfgangLanger, both halves: AU10 r -.26, now .66).
+# Zygomaticus major 10 (session 17; was 6.5): the corner moves (-.89, +1.26) cm at 1 (was -.63, +.95), OpenFace reads
+# the joy preset's AU12 1.44 over neutral (1.08) and AU06 .87 (.51); at 14 the lips stretch sideways (AU20, AU25 rise).
 # The activation vector is these muscles in file order, each pair as _L then _R, then jaw_rotation,
 # jaw_slide, jaw_twist.
 muscles:
@@ -40,7 +42,7 @@ muscles:
   - {name: zygomaticus_minor, type: linear, aus: [AU10, AU11], attachment: {landmark: 117, offset: [0.0, -0.3, 0.0], depth: 0.6},
      insertion: {landmark: 40, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.25, force: 5.4}
   - {name: zygomaticus_major, type: linear, aus: [AU12, AU06], attachment: {landmark: 227, offset: [0.6, 0.0, 0.8], depth: 0.6},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 6.5}
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 10.0}
   - {name: levator_anguli_oris, type: linear, aus: [AU12, AU13], attachment: {landmark: 203, offset: [0.0, 0.4, 0.0], depth: 0.6},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.2, force: 1.8}
   - {name: buccinator, type: linear, aus: [AU14], attachment: {landmark: 177, offset: [0.8, -1.6, 1.0], depth: 0.8},
