@@ -15,11 +15,15 @@ def test_native_start_up_drops_only_known_start_up_lines(capfd, monkeypatch):
         os.write(2, b'WARNING: All log messages before absl::InitializeLog() is called are written to STDERR\n')
         os.write(2, b'I0000 00:00:1797622067.877814   22719 task_runner.cc:85] GPU suport is not available\n')
         os.write(2, b'INFO: Created TensorFlow Lite XNNPACK delegate for CPU.\n')
+        os.write(2, b'[2026-12-21 07:09:37,581 W 8319 8319] network_util.cc:330: Failed to determine local IP via '
+                    b'external connectivity to: 8.8.8.8:53, falling back to hostname resolution\n')
+        os.write(2, b'[2026-12-21 07:09:37,581 E 8319 8319] gcs_client.cc:12: a real Ray error\n')
         os.write(2, b'E0000 00:00:1797622067.878588   22719 model.cc:1] a real error\n')
         os.write(2, b'W0000 00:00:1797622067.878588   22719 other.cc:2] a warning not on the list\n')
         print('Traceback (most recent call last): python output', file=sys.stderr)
     err = capfd.readouterr().err
     assert 'absl::InitializeLog' not in err and 'task_runner' not in err and 'XNNPACK' not in err
+    assert 'network_util' not in err and 'a real Ray error' in err
     assert 'a real error' in err and 'a warning not on the list' in err and 'Traceback' in err
 
 

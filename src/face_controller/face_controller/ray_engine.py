@@ -49,7 +49,8 @@ def _init_ray(address, workers):
             raise RuntimeError(f'--address {address}: no Ray cluster reached ({error})') from None
     else:
         # An embedded Ray needs no other interface than loopback: nothing it opens is reachable from outside.
-        ray.init(num_cpus=workers, include_dashboard=False, _node_ip_address='127.0.0.1', **options)
+        with quiet.native_start_up():   # its core's C++ notes go to fd 2 (neuroface.quiet)
+            ray.init(num_cpus=workers, include_dashboard=False, _node_ip_address='127.0.0.1', **options)
     return True
 
 

@@ -1,5 +1,5 @@
 """Quiet by default: the start-up chatter of third-party libraries (MediaPipe's absl and TF Lite lines,
-protobuf's deprecation warning) stays off the terminal unless NEUROFACE_VERBOSE=1 (`neuroface --verbose`).
+Ray's no-route-out note, protobuf's deprecation warning) stays off the terminal unless NEUROFACE_VERBOSE=1 (`neuroface --verbose`).
 
 MediaPipe's C++ writes to file descriptor 2 before any Python logging exists, and its absl logging
 ignores GLOG_minloglevel and TF_CPP_MIN_LOG_LEVEL (measured with 0.10.14: both set, every line still
@@ -26,6 +26,9 @@ START_UP_LINES = [re.compile(pattern) for pattern in (
     r'^W\d{4} [\d:.]+ +\d+ inference_feedback_manager\.cc:\d+\] Feedback manager requires a model with a '
     r'single signature inference',
     r'^INFO: Created TensorFlow Lite XNNPACK delegate for CPU\.$',
+    # Ray's core, starting an embedded Ray on a machine (or network namespace) with no route out; it then
+    # uses the address it is given (loopback), so the line says nothing a user must act on
+    r'^\[[\d\- :,]+ W \d+ \d+\] network_util\.cc:\d+: Failed to determine local IP via external connectivity',
 )]
 
 _lock = threading.RLock()
