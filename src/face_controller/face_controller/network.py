@@ -3,8 +3,8 @@
 Training uses PyTorch; inference uses the saved weights in numpy (~30 us per sample, no torch
 import in the nodes). The weight file (.npz) holds the layers, the per-AU normalization range of
 the training set, the output names and the training metadata. A network may be an ensemble of
-members trained alike with other seeds (`ensemble`): its output is their mean (one training run's
-quirks are larger than two readings of the same transfer differ; docs/perception.md); member 0's
+members trained alike with other seeds (`ensemble`): its output is their mean (networks of one recipe
+and data set differ by seed more than two readings of one transfer do; docs/face.md, session 17); member 0's
 layers keep the single network's keys, the others' are m{j}_w{i}, m{j}_b{i}.
 """
 import json

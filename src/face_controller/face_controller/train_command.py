@@ -25,12 +25,11 @@ def run(args):
     import json
     import sys
     from pathlib import Path
-    from face_controller.dataset import load
+    from face_controller.dataset import load, relabel
     from face_controller.network import ExpressionNetwork
     from face_controller.training import plot_convergence, train
-    from neuroface.paths import load_config
-    from face_controller.dataset import relabel
     from face_perception.action_units import AUMapping
+    from neuroface.paths import load_config
     data = load(args.dataset)
     meta = json.loads((Path(args.dataset) / 'metadata.json').read_text())
     labels = meta.get('label_mapping')   # None: an older data set, labelled with the config of its day

@@ -1,5 +1,6 @@
 """Quiet by default: the start-up chatter of third-party libraries (MediaPipe's absl and TF Lite lines,
-Ray's no-route-out note, protobuf's deprecation warning) stays off the terminal unless NEUROFACE_VERBOSE=1 (`neuroface --verbose`).
+Ray's no-route-out note, protobuf's deprecation warning) stays off the terminal unless NEUROFACE_VERBOSE=1
+(`neuroface --verbose`).
 
 MediaPipe's C++ writes to file descriptor 2 before any Python logging exists, and its absl logging
 ignores GLOG_minloglevel and TF_CPP_MIN_LOG_LEVEL (measured with 0.10.14: both set, every line still
