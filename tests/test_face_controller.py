@@ -329,3 +329,13 @@ def test_train_command_ensembles_and_refuses_to_relabel_without_features(tmp_pat
     assert network.metadata['label_mapping'] == 'people'
     with pytest.raises(SystemExit, match='stores no extractor features'):
         train_command.run(parser.parse_args([str(folder), '-o', str(out), '--label-mapping', 'renders']))
+
+
+def test_a_single_frame_takes_the_training_range_not_its_own():
+    from face_controller.evaluation import network_inputs
+    net = ExpressionNetwork([(np.zeros((17, 2)), np.zeros(2))], np.full(17, 0.5), np.full(17, 2.5), ['a', 'b'],
+                            list(AU_NAMES))
+    still = np.full((1, 17), 1.5)
+    np.testing.assert_allclose(network_inputs(still, net, normalize=True), np.full((1, 17), 2.5))
+    frames = np.vstack([still, np.full((1, 17), 3.5)])
+    np.testing.assert_allclose(network_inputs(frames, net, normalize=True), [[0.0] * 17, [5.0] * 17])

@@ -17,8 +17,10 @@ VARIANTS = {  # name -> (normalize AUs over the input set, drive the jaw)
 
 
 def network_inputs(source_aus, network, normalize):
-    """Network inputs (0-5): normalized over the input's frames (thesis) or the training range."""
-    if normalize:
+    """Network inputs (0-5): normalized over the input's frames (thesis) or the training range. One frame
+    cannot be normalized against itself (every AU would be flat and go in raw): it takes the training range,
+    as `neuroface transfer` does for a still."""
+    if normalize and len(source_aus) >= 2:
         return normalize_set(source_aus)
     return network.normalize(source_aus)
 

@@ -110,10 +110,8 @@ class Transfer:
         activations = np.tile(neutral_activation(), (count, 1))
         if good:
             aus = np.array([source_results[i].au_vector() for i in good])
-            # the thesis normalizes each AU over all frames of the input; a single still cannot be
-            # normalized against itself, so it uses the training set's range instead
-            normalize = len(good) >= 2
-            activations[good] = self.network.activations(network_inputs(aus, self.network, normalize))
+            # the thesis normalizes each AU over all frames of the input (a still: the training set's range)
+            activations[good] = self.network.activations(network_inputs(aus, self.network, normalize=True))
         last = neutral_activation()
         pending, targets, commands, actual = [], [], [], []
         target = np.zeros(3)
