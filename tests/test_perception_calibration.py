@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from face_perception import au_fitting, calibrate
-from face_perception.action_units import AU_NAMES, MAPPING_FILES, AUMapping
+from face_perception.action_units import AU_NAMES, FITTED_MAPPINGS, MAPPING_FILES, AUMapping, composed_mapping
 
 
 def synthetic(n=240, subjects=6, seed=0):
@@ -65,7 +65,24 @@ def test_unknown_mapping_domain_is_refused():
         AUMapping.for_domain('cartoons')
 
 
-@pytest.mark.parametrize('domain', sorted(MAPPING_FILES))
+def test_the_mixed_mapping_reads_each_au_with_the_fitted_mapping_it_names():
+    from neuroface.paths import load_config
+    mixed = AUMapping.for_domain('mixed')
+    chosen = load_config(MAPPING_FILES['mixed'])['aus_from']
+    assert set(chosen.values()) == set(FITTED_MAPPINGS)          # the shipped file uses both
+    for au in AU_NAMES:
+        assert mixed.terms[au] == AUMapping.for_domain(chosen[au]).terms[au], au
+
+
+def test_a_composed_mapping_names_what_is_wrong_with_it():
+    every = {au: 'people' for au in AU_NAMES}
+    with pytest.raises(ValueError, match='mix.yaml: aus_from names no mapping for AU45'):
+        composed_mapping({au: d for au, d in every.items() if au != 'AU45'}, 'mix.yaml')
+    with pytest.raises(ValueError, match="aus_from AU12: 'mixed' is not one of the fitted mappings"):
+        composed_mapping({**every, 'AU12': 'mixed'}, 'mix.yaml')
+
+
+@pytest.mark.parametrize('domain', FITTED_MAPPINGS)
 def test_shipped_mappings_record_their_held_out_agreement(domain):
     from neuroface.paths import load_config
     config = load_config(MAPPING_FILES[domain])

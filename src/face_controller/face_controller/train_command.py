@@ -16,7 +16,7 @@ def add_arguments(parser):
     parser.add_argument('--au-low', choices=('min', 'neutral'), default=None,
                         help="the AU reading the network's 0 stands for: the data set's minimum or its near-neutral "
                              'samples (override config/face_controller/network.yaml au_low)')
-    parser.add_argument('--label-mapping', choices=('people', 'renders'), default=None,
+    parser.add_argument('--label-mapping', choices=('people', 'renders', 'mixed'), default=None,
                         help='label the samples again from their stored features with this AU mapping '
                              '(default: the labels they were generated with)')
 

@@ -81,8 +81,25 @@ def au_features(observation, head_rotation):
 
 # Which mapping reads which faces: both are fitted to OpenFace 2.x (face_perception.calibrate), one on
 # photos and videos of people, one on renders of our own face (MediaPipe reads a rendered face unlike a
-# photographed one, so one set of weights cannot read both the way OpenFace does).
-MAPPING_FILES = {'people': 'perception/au_mapping.yaml', 'renders': 'perception/au_mapping_renders.yaml'}
+# photographed one, so one set of weights cannot read both the way OpenFace does). 'mixed' takes each AU's
+# weights from one of the two (perception/au_mapping_mixed.yaml `aus_from`): a reader for the training labels.
+MAPPING_FILES = {'people': 'perception/au_mapping.yaml', 'renders': 'perception/au_mapping_renders.yaml',
+                 'mixed': 'perception/au_mapping_mixed.yaml'}
+FITTED_MAPPINGS = ('people', 'renders')     # the two face_perception.calibrate writes
+
+
+def composed_mapping(aus_from, where):
+    """A mapping config whose AU entries are copied from the fitted mappings `aus_from` names ({AU: domain})."""
+    missing = [au for au in AU_NAMES if au not in aus_from]
+    if missing:
+        raise ValueError(f'{where}: aus_from names no mapping for {", ".join(missing)}')
+    sources = {}
+    for au in AU_NAMES:
+        domain = aus_from[au]
+        if domain not in FITTED_MAPPINGS:
+            raise ValueError(f'{where}: aus_from {au}: {domain!r} is not one of the fitted mappings {FITTED_MAPPINGS}')
+        sources.setdefault(domain, load_config(MAPPING_FILES[domain]))
+    return {'aus': {au: sources[aus_from[au]]['aus'][au] for au in AU_NAMES}}
 
 
 class AUMapping:
@@ -92,7 +109,10 @@ class AUMapping:
     def for_domain(cls, domain):
         if domain not in MAPPING_FILES:
             raise ValueError(f'AU mapping domain must be one of {sorted(MAPPING_FILES)}, got {domain!r}')
-        return cls(load_config(MAPPING_FILES[domain]))
+        config = load_config(MAPPING_FILES[domain])
+        if 'aus_from' in config:
+            config = composed_mapping(config['aus_from'], MAPPING_FILES[domain])
+        return cls(config)
 
     def __init__(self, config=None):
         config = config if config is not None else load_config(MAPPING_FILES['people'])
