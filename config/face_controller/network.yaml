@@ -17,4 +17,6 @@ forward_hidden_layers: [100, 100]
 # the lip_slide face (OpenFace median .49/.39/.43 -> .60/.43/.50 over seeds 1-3) and not on this face (.40 -> .27).
 au_low: min
 # Networks trained with seeds seed, seed + 1, ... whose mean output is shipped (`neuroface train --members`).
-ensemble_members: 1
+# The shipped network is 3 (session 18, session 14's data set): WolfgangLanger by OpenFace on both halves,
+# median / mean per-AU r, seeds 1, 2, 3 alone .285 / .403, .519 / .443, .411 / .392; their mean .539 / .437.
+ensemble_members: 3
