@@ -339,3 +339,33 @@ def test_a_single_frame_takes_the_training_range_not_its_own():
     np.testing.assert_allclose(network_inputs(still, net, normalize=True), np.full((1, 17), 2.5))
     frames = np.vstack([still, np.full((1, 17), 3.5)])
     np.testing.assert_allclose(network_inputs(frames, net, normalize=True), [[0.0] * 17, [5.0] * 17])
+
+
+def test_train_command_trains_on_several_data_sets_together_and_refuses_mixed_labels(tmp_path):
+    import argparse
+    from face_controller import train_command
+    from face_controller.dataset import concatenated, load
+
+    def data_set(name, count, label_mapping):
+        folder = tmp_path / name
+        (folder / 'chunks').mkdir(parents=True)
+        np.savez(folder / 'chunks' / 'chunk_00000.npz', label=np.array(['joy'] * count), inverted=np.zeros(count, int),
+                 pose=np.zeros((count, 3)), iterations=np.full(count, 20), **_synthetic_data(count))
+        meta = {'seed': 0, 'actuator_names': list(ACTUATOR_NAMES), 'au_names': list(AU_NAMES)}
+        if label_mapping is not None:
+            meta['label_mapping'] = label_mapping
+        (folder / 'metadata.json').write_text(json.dumps(meta))
+        return str(folder)
+    old, new, other = data_set('old', 40, None), data_set('new', 60, 'people'), data_set('other', 30, 'renders')
+    both = concatenated([load(old), load(new)])
+    assert len(both['index']) == 100 and both['aus'].shape == (100, 17)
+    parser = argparse.ArgumentParser()
+    train_command.add_arguments(parser)
+    out = tmp_path / 'net' / 'n.npz'
+    train_command.run(parser.parse_args([old, new, '-o', str(out), '--members', '1', '--epochs', '2']))
+    network = ExpressionNetwork.load(out)
+    assert network.metadata['train_samples'] + network.metadata['validation_samples'] == 100
+    assert [d['samples'] for d in network.metadata['dataset']] == [40, 60]
+    assert network.metadata['label_mapping'] == 'people'     # the older set's labels are taken as its day's
+    with pytest.raises(SystemExit, match=r'labelled by different AU mappings \(people, renders\)'):
+        train_command.run(parser.parse_args([new, other, '-o', str(out), '--epochs', '2']))

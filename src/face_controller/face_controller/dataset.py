@@ -206,6 +206,14 @@ def load(folder):
     return data
 
 
+def concatenated(datas):
+    """Several loaded data sets as one (the arrays every one of them has, in order), to train on together."""
+    if len(datas) == 1:
+        return datas[0]
+    keys = [k for k in datas[0] if all(k in d for d in datas[1:])]
+    return {k: np.concatenate([d[k] for d in datas]) for k in keys}
+
+
 def relabel(data, mapping, au_names, folder='the data set'):
     """`data` with its `aus` read again from the stored features with another AU mapping (an AUMapping:
     e.g. after the mapping was refitted, without rendering the samples again)."""

@@ -3,7 +3,8 @@ per-AU normalization range) and a convergence plot (PNG)."""
 
 
 def add_arguments(parser):
-    parser.add_argument('dataset', nargs='?', default='out/dataset', help='data set folder from `neuroface generate`')
+    parser.add_argument('dataset', nargs='*', default=['out/dataset'],
+                        help='data set folder(s) from `neuroface generate`; several are trained on together')
     parser.add_argument('-o', '--output', default='out/network/expression_network.npz')
     parser.add_argument('--plot', default=None, help='convergence plot PNG (default: next to the weights)')
     parser.add_argument('--epochs', type=int, default=None, help='override config/face_controller/network.yaml')
@@ -25,20 +26,34 @@ def run(args):
     import json
     import sys
     from pathlib import Path
-    from face_controller.dataset import load, relabel
+    from face_controller.dataset import concatenated, load, relabel
     from face_controller.network import ExpressionNetwork
     from face_controller.training import plot_convergence, train
     from face_perception.action_units import AUMapping
     from neuroface.paths import load_config
-    data = load(args.dataset)
-    meta = json.loads((Path(args.dataset) / 'metadata.json').read_text())
-    labels = meta.get('label_mapping')   # None: an older data set, labelled with the config of its day
-    if args.label_mapping is not None:
-        try:
-            data = relabel(data, AUMapping.for_domain(args.label_mapping), meta['au_names'], args.dataset)
-        except ValueError as error:
-            raise SystemExit(f'neuroface train: {error}') from None
-        labels = args.label_mapping
+    parts, metas, labels = [], [], set()
+    for folder in args.dataset:
+        part = load(folder)
+        meta = json.loads((Path(folder) / 'metadata.json').read_text())
+        label = meta.get('label_mapping')   # None: an older data set, labelled with the config of its day
+        if args.label_mapping is not None:
+            try:
+                part = relabel(part, AUMapping.for_domain(args.label_mapping), meta['au_names'], folder)
+            except ValueError as error:
+                raise SystemExit(f'neuroface train: {error}') from None
+            label = args.label_mapping
+        if metas and (meta['actuator_names'], meta['au_names']) != (metas[0]['actuator_names'], metas[0]['au_names']):
+            raise SystemExit(f'neuroface train: {folder} has other actuators or AUs than {args.dataset[0]}')
+        parts.append(part)
+        metas.append(meta)
+        if label is not None:
+            labels.add(label)
+    if len(labels) > 1:
+        raise SystemExit(f'neuroface train: the data sets were labelled by different AU mappings '
+                         f'({", ".join(sorted(labels))}); give --label-mapping to label them alike')
+    data = concatenated(parts)
+    labels = next(iter(labels), None)
+    meta = metas[0]
     config = load_config('face_controller/network.yaml')
     if args.epochs is not None:
         config['epochs'] = args.epochs
@@ -61,9 +76,10 @@ def run(args):
     network = ExpressionNetwork.ensemble(trained) if members > 1 else trained[0]
     if labels is not None:   # transfer and evaluate read the avatar back with the same mapping
         network.metadata['label_mapping'] = labels
-    network.metadata['dataset'] = {'path': str(args.dataset), 'samples': int(len(data['index'])),
-                                   'not_detected': int((~data['success']).sum()),
-                                   'folded': int((data['inverted'] > 0).sum()), 'seed': meta['seed']}
+    network.metadata['dataset'] = [{'path': str(folder), 'samples': int(len(part['index'])),
+                                    'not_detected': int((~part['success']).sum()),
+                                    'folded': int((part['inverted'] > 0).sum()), 'seed': m['seed']}
+                                   for folder, part, m in zip(args.dataset, parts, metas)]
     network.save(args.output)
     plot = Path(args.plot or Path(args.output).with_suffix('.png'))
     plot.parent.mkdir(parents=True, exist_ok=True)
