@@ -17,6 +17,8 @@ forward_hidden_layers: [100, 100]
 # the lip_slide face (OpenFace median .49/.39/.43 -> .60/.43/.50 over seeds 1-3) and not on this face (.40 -> .27).
 au_low: min
 # Networks trained with seeds seed, seed + 1, ... whose mean output is shipped (`neuroface train --members`).
-# The shipped network is 3 (session 18, session 14's data set): WolfgangLanger by OpenFace on both halves,
-# median / mean per-AU r, seeds 1, 2, 3 alone .285 / .403, .519 / .443, .411 / .392; their mean .539 / .437.
+# Shipped: 3 members (session 18), `neuroface train out/dataset_s14 out/ds_zyg10` (session 14's and
+# session 17's faces' data sets together). WolfgangLanger by OpenFace on both halves, median / mean per-AU r:
+# seeds 1-3 .494 / .455 (shipped), 4-6 .428 / .435; session 14's data set alone .539 / .437 and .386 / .424
+# (docs/face.md, session 18).
 ensemble_members: 3
