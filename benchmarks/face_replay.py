@@ -75,8 +75,7 @@ def main():
     parser.add_argument('--json', action='store_true')
     args = parser.parse_args()
     import cv2
-    from face_perception.action_units import AU_NAMES
-    from face_perception.openface_reader import au_matrix, read_video_with_openface
+    from neuroface_system.transfer import read_both_halves
     scales = []
     for text in args.scale:
         prefix, _, factor = text.partition('=')
@@ -91,24 +90,18 @@ def main():
     args.out.mkdir(parents=True, exist_ok=True)
     avatar = args.out / 'avatar.mp4'
     replay(changed(activations, args.gain, scales), head_deg, avatar, fps)
-    source, source_ok = au_matrix(read_video_with_openface(args.openface, args.source))
-    drawn, drawn_ok = au_matrix(read_video_with_openface(args.openface, avatar))
-    n = min(len(source), len(drawn))
-    both = source_ok[:n] & drawn_ok[:n]
-    r = {au: round(float(np.corrcoef(source[:n][both][:, k], drawn[:n][both][:, k])[0, 1]), 3)
-         for k, au in enumerate(AU_NAMES)}
-    values = [v for v in r.values() if np.isfinite(v)]
     result = {'activations': str(args.activations), 'source': str(args.source), 'gain': args.gain,
-              'scale': dict(scales), 'frames': int(n), 'faces_on_both_sides': int(both.sum()),
-              'reader': 'OpenFace video mode (-f, dynamic AU models)', 'avatar': str(avatar),
-              'au_correlation': r, 'median_au_correlation': round(float(np.median(values)), 3),
-              'mean_au_correlation': round(float(np.mean(values)), 3)}
+              'scale': dict(scales), 'avatar': str(avatar),
+              **read_both_halves(args.openface, None, args.source, avatar)}   # as `neuroface transfer --reader`
+    r = result.get('au_correlation', {})
+    values = [v for v in r.values() if v is not None]
+    result['mean_au_correlation'] = round(float(np.mean(values)), 3) if values else None
     if args.json:
         print(json.dumps(result, indent=1))
     else:
-        print(f"median r {result['median_au_correlation']}, mean {result['mean_au_correlation']} "
+        print(f"median r {result.get('median_au_correlation')}, mean {result['mean_au_correlation']} "
               f"over {result['faces_on_both_sides']} frames")
-        print(' '.join(f'{au}:{v:.2f}' for au, v in r.items()))
+        print(' '.join(f'{au}:{v}' for au, v in r.items()))
 
 
 if __name__ == '__main__':
