@@ -62,6 +62,8 @@ class Probe:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.qos import qos_profile_sensor_data
         from sensor_msgs.msg import Image, JointState
+        from neuroface import dds_profile
+        dds_profile.use_project_profile()   # the probe and the graph it starts, activated venv or not
         self.context = Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node('graph_benchmark_probe', context=self.context)

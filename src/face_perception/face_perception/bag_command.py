@@ -93,6 +93,8 @@ def record(args, stop=None):
     from face_perception.nodes.bag_replay import message_class
 
     writer = BagWriter(args.outdir, args.storage)  # first: a bad OUTDIR fails before ROS starts
+    from neuroface import dds_profile
+    dds_profile.use_project_profile()
     context = Context()
     rclpy.init(context=context)
     node = rclpy.create_node('bag_recorder', context=context)

@@ -51,6 +51,8 @@ def main(argv=None):
     if args.verbose:
         quiet.set_verbose(True)   # inherited by graph nodes and Ray workers
     quiet.quiet_warnings()
+    from neuroface import dds_profile
+    dds_profile.use_project_profile()   # for the graph's nodes, bag record and transfer's own participants
     if args.command is None:
         parser.print_help()
         return 0
