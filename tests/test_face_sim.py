@@ -296,3 +296,47 @@ def test_muscles_serving_an_au_raise_it(extracted, au):
     muscles = _au_muscles()[au]
     rise = [aus(activation_from_dict({m: level for m in muscles}))[au] - neutral[au] for level in (0.25, 1.0)]
     assert rise[1] > 0.1 and rise[1] > rise[0], (au, muscles, rise)
+
+
+def test_reduced_face_is_fitted_to_this_face_and_stays_near_its_solve(model):
+    """The shipped reduced face (face_sim/data/reduced_face.npz) belongs to today's config/face (a changed
+    face refuses it: refit with `python -m face_controller.reduced_face_fit`), and on draws of the training
+    sampler it never fitted (seed 777) it shows the full solve's surface: median node distance well under
+    a millimetre, 99 % of the nodes within about one."""
+    from face_controller.expressions import ExpressionSampler
+    from face_sim.reduced_face import ReducedFace
+    reduced = ReducedFace(model)
+    sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
+    medians, p99 = [], []
+    for i in range(6):
+        activation = sampler.sample(np.random.default_rng([777, i]), sampler.label_of(i, 1))[0]
+        model.reset()
+        full = model.settle(activation, max_iterations=200)
+        distance = np.linalg.norm(reduced.settle(activation) - full, axis=1) * 10   # mm
+        medians.append(np.median(distance))
+        p99.append(np.percentile(distance, 99))
+    model.reset()
+    assert np.median(medians) < 0.3, f'median node distance {np.round(medians, 3)} mm'
+    assert np.median(p99) < 1.5, f'99th-percentile node distance {np.round(p99, 2)} mm'
+    # the jaw's pose (the teeth the renderer draws) is the full model's
+    jaw_open = neutral_activation()
+    jaw_open[N_MUSCLES] = 1.0
+    reduced.step(jaw_open)
+    R, t = reduced.jaw_pose
+    assert np.allclose(R, model.jaw_transform(1.0, 0.5, 0.5)[0]) and not np.allclose(R, np.eye(3))
+
+
+def test_reduced_face_refuses_a_fit_of_another_face(model, tmp_path):
+    import json
+    from face_sim.reduced_face import DEFAULT_PATH, ReducedFace
+    with np.load(DEFAULT_PATH) as f:
+        arrays = {k: f[k] for k in f.files}
+    info = json.loads(str(arrays['info']))
+    info['config_sha256']['face/tissue.yaml'] = '0' * 64
+    arrays['info'] = json.dumps(info)
+    stale = tmp_path / 'stale.npz'
+    np.savez(stale, **arrays)
+    with pytest.raises(ValueError, match=r'stale\.npz was fitted to another face: config/face/tissue\.yaml changed'):
+        ReducedFace(model, stale)
+    with pytest.raises(FileNotFoundError, match='no reduced-face fit'):
+        ReducedFace(model, tmp_path / 'missing.npz')
