@@ -33,14 +33,15 @@ def test_one_frame_per_slot(node_processes, ros_node, real_time_factor):
         assert len(frames) >= 0.5 * 4.0 * 25, f'only {len(frames)} of 100 slots rendered in real time'
 
 
-def test_face_follows_the_activations(node_processes, ros_node):
+@pytest.mark.parametrize('face_model', ['full', 'reduced'])
+def test_face_follows_the_activations(node_processes, ros_node, face_model):
     from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
     from neuroface_msgs.msg import MuscleActivations
     from neuroface.ros_messages import image_to_rgb, muscle_activations
     frames = []
     ros_node.create_subscription(Image, 'face/image', frames.append, 10)
     publisher = ros_node.create_publisher(MuscleActivations, 'face/muscle_activations', 10)
-    node_processes.start('simulator', params={'mesh_rate_hz': 0.0})
+    node_processes.start('simulator', params={'mesh_rate_hz': 0.0, 'face_model': face_model})
     assert ros_node.spin_until(lambda: len(frames) >= 5, timeout=60)
     neutral = image_to_rgb(frames[-1]).astype(float)
     jaw_open = neutral_activation()
@@ -135,3 +136,10 @@ def test_neck_markers_move_with_the_joint_states(node_processes, ros_node):
     c1_then = np.array([[m.pose.position.x, m.pose.position.y, m.pose.position.z] for m in first.markers])
     c1_now = np.array([[m.pose.position.x, m.pose.position.y, m.pose.position.z] for m in arrays[-1].markers])
     assert np.abs(c1_now - c1_then).max() > 0.002, 'the markers must move with the neck'
+
+
+def test_an_unknown_face_model_stops_the_simulator_with_its_name(node_processes):
+    process = node_processes.start('simulator', params={'face_model': 'tissue'})
+    assert process.wait(60) == 2
+    log = node_processes.log(process)
+    assert "face_model must be 'full'" in log and "'tissue'" in log, log[-2000:]

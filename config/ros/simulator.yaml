@@ -3,7 +3,11 @@
 simulator:
   ros__parameters:
     use_sim_time: false      # the simulator owns /clock; it never follows it
-    frame_rate_hz: 25.0      # face solve + render rate, simulation time
+    frame_rate_hz: 25.0      # face solve + render rate, simulation time (the least: see render_on_activation)
+    render_on_activation: true  # also render as soon as new muscle activations arrive, not at the next slot:
+                             # each camera frame reaches the face, a slot's wait (up to 1/frame_rate_hz) off the latency
+    face_model: reduced      # reduced: the tissue's equilibrium as fitted to it (face_sim.reduced_face, .13 ms a
+                             # frame, no tissue dynamics); full: the tissue solve, 4 iterations a frame (14 ms)
     chunk_s: 0.01            # physics per loop tick = /neck/joint_states period (s)
     real_time_factor: 1.0    # pace simulation to the wall clock; 0 = as fast as possible
     render_size: 256         # px, square

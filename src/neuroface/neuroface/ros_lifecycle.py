@@ -8,7 +8,7 @@ import threading
 import rclpy
 from rclpy.signals import SignalHandlerOptions
 
-from neuroface import node_start
+from neuroface import dds_profile, node_start
 
 
 class StartUpInterrupted(BaseException):
@@ -32,8 +32,23 @@ def init(args=None):
             raise StartUpInterrupted()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, on_signal)
+    dds_profile.use_project_profile()
+    one_blas_thread()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     return stop
+
+
+def one_blas_thread():
+    """One OpenBLAS thread per node process, unless OPENBLAS_NUM_THREADS says otherwise. The graph's five
+    processes share the cores; a BLAS call split over a second thread that the busy machine does not
+    schedule at once spins in wait (the simulator's 96 x 5,370 product took 15 ms a frame instead of
+    .13, and the graph rendered 15-20 faces/s instead of 27-30; benchmarks/graph.py, docs/graph.md)."""
+    import os
+    if os.environ.get('OPENBLAS_NUM_THREADS'):
+        return
+    os.environ['OPENBLAS_NUM_THREADS'] = '1'   # for the libraries loaded later (scipy's own OpenBLAS)
+    from threadpoolctl import threadpool_limits
+    threadpool_limits(limits=1, user_api='blas')   # for those loaded already (numpy's)
 
 
 def build(name, node_class, errors=(ValueError,)):

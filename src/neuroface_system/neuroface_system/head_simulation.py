@@ -14,8 +14,12 @@ class HeadSimulation:
     `build_neck` and `build_face` (or `build_renderer`), so that two threads can build them at once: the
     simulator node builds the face and its renderer on its face thread while the neck is built beside it."""
 
-    def __init__(self, face_iterations=None, build=True):
+    def __init__(self, face_iterations=None, build=True, face_model='full'):
         from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
+        if face_model not in ('full', 'reduced'):
+            raise ValueError(f"face_model must be 'full' (the tissue solve) or 'reduced' (face_sim.reduced_face), "
+                             f'got {face_model!r}')
+        self.face_model = face_model
         self.neck = self.face = self.renderer = None
         self.actuator_names = list(ACTUATOR_NAMES)
         self.face_activation = neutral_activation()
@@ -32,6 +36,9 @@ class HeadSimulation:
     def build_face(self):
         from face_sim.tissue import FaceModel
         self.face = FaceModel()
+        if self.face_model == 'reduced':
+            from face_sim.reduced_face import ReducedFace
+            self.face = ReducedFace(self.face)
         return self.face
 
     def build_renderer(self, width=256, height=256):

@@ -39,7 +39,7 @@ class Simulator(Node):
         # wall-clock pacing, render size, RViz marker rates, marker frame, stop time, subscribers to wait for)
         ros_lifecycle.declare_defaults(self, 'frame_rate_hz', 'chunk_s', 'real_time_factor', 'render_size',
                                        'mesh_rate_hz', 'skeleton_rate_hz', 'frame_id', 'max_sim_time',
-                                       'wait_for_subscribers', 'catch_up_slots')
+                                       'wait_for_subscribers', 'catch_up_slots', 'face_model', 'render_on_activation')
         self.frame_rate = self._positive('frame_rate_hz')
         self.chunk = self._positive('chunk_s')
         self.real_time_factor = self.get_parameter('real_time_factor').value
@@ -56,6 +56,10 @@ class Simulator(Node):
         self.max_sim_time = self.get_parameter('max_sim_time').value
         self.wait_for_subscribers = int(self.get_parameter('wait_for_subscribers').value)
         self.catch_up_slots = int(self.get_parameter('catch_up_slots').value)
+        self.render_on_activation = bool(self.get_parameter('render_on_activation').value)
+        self.activations_received = 0
+        self.activation_time = -np.inf   # simulation time of the latest activation
+        self.frames_on_activation = 0   # of frames_rendered, those made on a new activation before their slot
         if self.catch_up_slots < 1:
             raise ValueError(f'parameter catch_up_slots must be >= 1, got {self.catch_up_slots}')
         if self.wait_for_subscribers < 0:
@@ -64,7 +68,7 @@ class Simulator(Node):
         # The GL context belongs to the thread that creates it: the face thread builds the face model and its
         # renderer (while this thread builds the neck: the GL driver's and MuJoCo's compiles overlap), then
         # both threads wait for `start()`.
-        self.sim = HeadSimulation(build=False)
+        self.sim = HeadSimulation(build=False, face_model=self.get_parameter('face_model').value)
         self._go = threading.Event()
         self._renderer_built = threading.Event()
         self._build_error = None
@@ -147,6 +151,9 @@ class Simulator(Node):
             with self.tick:
                 self.sim.set_face_activation(values)
                 self.source_stamp = msg.header.stamp
+                self.activations_received += 1
+                self.activation_time = self.sim_time
+                self.tick.notify_all()   # render_on_activation: the face thread need not wait for the slot
         except (KeyError, ValueError) as error:
             self.bad_activations += 1
             self.get_logger().warn(f'face/muscle_activations rejected: {error}', throttle_duration_sec=2.0)
@@ -187,16 +194,31 @@ class Simulator(Node):
     def face_loop(self):
         period = 1.0 / self.frame_rate
         next_mesh = 0.0
+        shown = 0   # activations_received when the last frame was made
         while self.running and rclpy.ok() and not self.finished:
             with self.tick:
-                self.tick.wait_for(lambda: self.sim_time + 1e-9 >= self.next_frame or not self.running, timeout=0.5)
+                fresh = lambda: self.render_on_activation and self.activations_received != shown
+                self.tick.wait_for(lambda: self.sim_time + 1e-9 >= self.next_frame or fresh() or not self.running,
+                                   timeout=0.5)
                 sim_time = self.sim_time
-                if sim_time + 1e-9 < self.next_frame:
+                due = sim_time + 1e-9 >= self.next_frame
+                if due:
+                    # slots that passed while the last frame was made (1e-9: sim time is a sum of steps)
+                    behind = max(0, int((sim_time + 1e-9 - self.next_frame) // period))
+                    self.frames_skipped += behind
+                    self.next_frame += (behind + 1) * period
+                new = fresh()
+                if new and not due:
+                    # a new activation before its slot: shown now, and the next slot a period from now
+                    behind = 0
+                    self.next_frame = sim_time + period
+                    self.frames_on_activation += 1
+                # while activations stream in, their own frames show the face (and the head); the slots fill
+                # in only where the stream pauses for two of them
+                streaming = self.render_on_activation and sim_time - self.activation_time < 2 * period
+                if not (new or (due and not streaming)):
                     continue
-                # slots that passed while the last frame was made (1e-9: sim time is a sum of steps)
-                behind = max(0, int((sim_time + 1e-9 - self.next_frame) // period))
-                self.frames_skipped += behind
-                self.next_frame += (behind + 1) * period
+                shown = self.activations_received
                 activation = self.sim.face_activation
                 source_stamp = self.source_stamp
                 head_rotation = self.head_rotation
@@ -253,7 +275,7 @@ class Simulator(Node):
 
 def main(args=None):
     stop = ros_lifecycle.init(args)
-    node = ros_lifecycle.build('simulator', Simulator)
+    node = ros_lifecycle.build('simulator', Simulator, (ValueError, FileNotFoundError))
     executor = SingleThreadedExecutor()  # callbacks only copy messages in; physics and face have own threads
     executor.add_node(node)
     executor.add_node(node.reflex)
@@ -262,7 +284,8 @@ def main(args=None):
         ros_lifecycle.spin(executor, stop, finished=lambda: node.finished)
     finally:
         node.stop()
-        node.get_logger().info(f'{node.frames_rendered} face frames rendered, {node.frames_skipped} frame slots skipped '
+        node.get_logger().info(f'{node.frames_rendered} face frames rendered ({node.frames_on_activation} on a new '
+                               f'activation before their slot), {node.frames_skipped} frame slots skipped '
                                f'(face thread behind); simulated {node.sim.time:.2f} s')
         executor.shutdown()
         ros_lifecycle.close(node.reflex, node)
