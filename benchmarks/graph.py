@@ -3,9 +3,9 @@ face `face/image`, whose header carries the source frame's stamp) of `neuroface 
 30 fps video, in one process and with --processes; frames/s of every stage; frames/s of
 `neuroface transfer` on a video. Runs under tools/ros-isolated (re-executes itself there).
 
-face/image is rendered at the simulator's frame_rate_hz (25, simulation time) with the stamp of the
-latest activation it applied, so its rate is capped at 25/s; distinct source stamps among the
-renders say how many input frames reached the face. Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
+face/image is rendered on each new activation (simulator render_on_activation; otherwise at its
+frame_rate_hz, 25 of simulation time) with the stamp of the latest activation it applied; distinct
+source stamps among the renders say how many input frames reached the face. Latency is receive time in this probe minus the header stamp, both wall clock (use_sim_time false,
 video_source stamps with its wall clock). The probe runs in its own process and also costs CPU.
 Each graph run also reads the renders of the window back (our extractor) and gives the Pearson r of the
 source's AU12 and the render's, frame by frame. `--load N` runs N busy processes (one core each) beside the
@@ -323,7 +323,9 @@ def main():
                         busy.wait()
         if 'transfer' not in args.skip:
             result['transfer'] = run_transfer(video, args.transfer_frames, folder)
-        result['targets'] = {'graph_frames_per_s': '>= 25', 'latency_ms': '<= 100', 'transfer_frames_per_s': '>= 15',
+        result['targets'] = {'processes': 'every camera frame: distinct_source_frames_rendered_per_s 30, '
+                                          'latency_ms_median <= 66 (issue 20)',
+                             'one_process': 'frames_per_s >= 20 (issue 20)', 'transfer_frames_per_s': '>= 15',
                              'with_load_2': 'frames_per_s >= 12, au12_r_source_vs_render >= 0.5 (issue 20)'}
         print(json.dumps(result) if args.json else json.dumps(result, indent=2))
     finally:

@@ -102,13 +102,28 @@ def declare_defaults(node, *names):
         node.declare_parameter(name, defaults[name])
 
 
+def executor(*nodes):
+    """rclpy's EventsExecutor (C++) holding `nodes`. The Python executors rebuild their wait set in Python at
+    every wake-up, with the GIL held: in the composed graph that was 62 % of the samples holding the GIL
+    (py-spy), and the graph rendered 15.8 faces/s against 30.1 with this one (docs/graph.md)."""
+    from rclpy.experimental import EventsExecutor
+    events = EventsExecutor()
+    for node in nodes:
+        events.add_node(node)
+    return events
+
+
 def spin(node_or_executor, stop, finished=lambda: False, timeout_sec=0.1):
-    """spin_once until a signal arrives or `finished()` says the node is done."""
-    while not stop.is_set() and not finished():
-        if isinstance(node_or_executor, rclpy.executors.Executor):
-            node_or_executor.spin_once(timeout_sec=timeout_sec)
-        else:
-            rclpy.spin_once(node_or_executor, timeout_sec=timeout_sec)
+    """spin_once until a signal arrives or `finished()` says the node is done; a node gets an `executor()`."""
+    own = not hasattr(node_or_executor, 'spin_once')   # an rclpy Executor, or the EventsExecutor (not a subclass)
+    running = executor(node_or_executor) if own else node_or_executor
+    try:
+        while not stop.is_set() and not finished():
+            running.spin_once(timeout_sec=timeout_sec)
+    finally:
+        if own:
+            running.remove_node(node_or_executor)
+            running.shutdown(timeout_sec=1.0)
 
 
 def close(*nodes):

@@ -106,7 +106,6 @@ def parameters_file(source, use_sim_time):
 
 
 def run_composed(source, params_file, duration):
-    from rclpy.executors import MultiThreadedExecutor
     from neuroface import ros_lifecycle
     # Every node shares one GIL here, and the simulator's 4 kHz physics loop waits for it behind the
     # other threads: with the default 5 ms switch interval the physics fell to a real-time factor of
@@ -121,9 +120,8 @@ def run_composed(source, params_file, duration):
                 return 0
             nodes.append(registry().node(name).load_class()())
         simulator = next(n for n in nodes if n.get_name() == 'simulator')
-        executor = MultiThreadedExecutor(num_threads=4)
-        for node in nodes + [simulator.reflex]:
-            executor.add_node(node)
+        # one EventsExecutor thread for every callback (MultiThreadedExecutor before: 15.8 faces/s against 30.1)
+        executor = ros_lifecycle.executor(*nodes, simulator.reflex)
         simulator.start()
         print(f'graph: {len(nodes) + 1} nodes in one process; Ctrl-C to stop', flush=True)
         end = time.monotonic() + duration if duration else None

@@ -2,8 +2,9 @@
 
 Two threads. The physics thread advances the neck by `chunk_s` of simulation time per tick at 4 kHz,
 the composed reflex_controller node being updated every step, paced to the wall clock, and publishes
-`/clock` and `/neck/joint_states` every tick. The face thread, at `frame_rate_hz` of simulation time,
-moves the skin to the latest `face/muscle_activations`, renders it posed by the neck and publishes
+`/clock` and `/neck/joint_states` every tick. The face thread, on each new `face/muscle_activations`
+(`render_on_activation`) and otherwise at `frame_rate_hz` of simulation time, moves the skin to the latest
+activations (the full tissue solve or its fitted equilibrium, `face_model`), renders it posed by the neck and publishes
 `face/image` (stamped with the source frame the activations came from) and, at `mesh_rate_hz`, the
 skin as a TRIANGLE_LIST marker. At `skeleton_rate_hz` the physics thread also publishes `/neck/markers`,
 a MarkerArray with C7..C1 and the skull posed by the joint state it has just published (same stamp,
@@ -19,7 +20,6 @@ import numpy as np
 import rclpy
 from geometry_msgs.msg import Point
 from neuroface_msgs.msg import MuscleActivations
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image, JointState
@@ -276,9 +276,8 @@ class Simulator(Node):
 def main(args=None):
     stop = ros_lifecycle.init(args)
     node = ros_lifecycle.build('simulator', Simulator, (ValueError, FileNotFoundError))
-    executor = SingleThreadedExecutor()  # callbacks only copy messages in; physics and face have own threads
-    executor.add_node(node)
-    executor.add_node(node.reflex)
+    executor = ros_lifecycle.executor(node, node.reflex)   # callbacks only copy messages in; physics and face
+                                                            # have their own threads
     node.start()
     try:
         ros_lifecycle.spin(executor, stop, finished=lambda: node.finished)
