@@ -1,6 +1,7 @@
 """Face benchmark: tissue solve ms/frame (warm-started, per video frame), render ms/frame at 256x256 and
 640x480, solve+render frames/s (median of 3 rounds of 30 frames; by wall clock and by the process's CPU
-time), node count, for the full head and for the face mask alone in the same run.  Prints one JSON object
+time), node count, for the full head and for the face mask alone in the same run; the reduced face's step,
+step + render and distance from the full solve (`reduced`).  Prints one JSON object
 (--json); run it on one core (`taskset -c 0`)."""
 import argparse
 import json
@@ -18,6 +19,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument('--json', action='store_true', help='print only the JSON object')
     parser.add_argument('--frames', type=int, default=60)
+    parser.add_argument('--distance-samples', type=int, default=12,
+                        help='sampler draws on which the reduced face is compared with a 200-iteration settle')
     args = parser.parse_args()
     from face_sim.muscles import N_ACTUATORS, neutral_activation
     from face_sim.renderer import FaceRenderer
@@ -70,7 +73,45 @@ def main():
         result[f'solve_render_fps_256{suffix}'] = round(float(np.median(rates[suffix])), 1)
         result[f'solve_render_fps_256{suffix}_cpu_time'] = round(float(np.median(cpu_rates[suffix])), 1)
     result['full_head_over_face_only_fps'] = round(result['solve_render_fps_256'] / result['solve_render_fps_256_face_only'], 3)
+    result['reduced'] = reduced_figures(model, trajectory, args.distance_samples)
     print(json.dumps(result))
+
+
+def reduced_figures(model, trajectory, samples):
+    """The reduced face (the live graph's default, face_sim.reduced_face): step ms and step + render frames/s
+    on the same trajectory, its fit's held-out distance from the full solve (from the file), and the distance
+    here on `samples` draws of the training sampler (seed 4242), each settled 200 iterations from rest."""
+    from face_controller.expressions import ExpressionSampler
+    from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
+    from face_sim.reduced_face import ReducedFace
+    from face_sim.renderer import FaceRenderer
+    reduced = ReducedFace(model)
+    renderer = FaceRenderer(256, 256, model=reduced)
+    steps, rates = [], []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for a in trajectory[:30]:
+            t1 = time.perf_counter()
+            reduced.step(a)
+            steps.append(time.perf_counter() - t1)
+            renderer.render()
+        rates.append(30 / (time.perf_counter() - t0))
+    sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
+    per_sample = []
+    for i in range(samples):
+        a = sampler.sample(np.random.default_rng([4242, i]), sampler.label_of(i, 1))[0]
+        model.reset()
+        d = np.linalg.norm(reduced.settle(a) - model.settle(a, max_iterations=200), axis=1) * 10
+        per_sample.append((np.median(d), np.percentile(d, 99), d.max()))
+    model.reset()
+    med, p99, mx = np.array(per_sample).T
+    return {'step_ms_median': round(1e3 * float(np.median(steps)), 3),
+            'step_render_fps_256': round(float(np.median(rates)), 1),
+            'fit_held_out_mm': reduced.info.get('held_out'),
+            'distance_to_200_iteration_settle_mm': {'samples': samples, 'node_median': round(float(np.median(med)), 3),
+                                                    'node_p99_median': round(float(np.median(p99)), 3),
+                                                    'node_max_median': round(float(np.median(mx)), 3),
+                                                    'node_max_max': round(float(mx.max()), 3)}}
 
 
 if __name__ == '__main__':

@@ -110,6 +110,7 @@ def fit(folder, out, components=96, hidden=256, epochs=3000, holdout=10, seed=0,
     coeff = (res - mean) @ basis.T
     scale = coeff[train].std(axis=0) + 1e-9
     torch.manual_seed(seed)
+    torch.set_num_threads(1)   # the same weights from every run (two threads' reductions differ in the last bits)
     x = torch.tensor(data['activations'][train], dtype=torch.float32)
     y = torch.tensor(coeff[train] / scale, dtype=torch.float32)
     net = torch.nn.Sequential(torch.nn.Linear(x.shape[1], hidden), torch.nn.Tanh(),
@@ -144,7 +145,9 @@ def fit(folder, out, components=96, hidden=256, epochs=3000, holdout=10, seed=0,
     report = distance_report(reduced, data['activations'][test], data['skin'][test])
     pca_only = np.linalg.norm(((coeff[test] @ basis + mean) - res[test]).reshape(test.sum(), -1, 3), axis=2) * 10
     report['pca_alone_max_mm_median'] = float(np.median(pca_only.max(axis=1)))
-    return {**info, 'held_out': report}
+    info['held_out'] = report   # kept in the file: benchmarks/face.py prints it
+    np.savez_compressed(out, **arrays, info=json.dumps(info))
+    return info
 
 
 def distance_report(reduced, activations, skins):
