@@ -369,3 +369,27 @@ def test_train_command_trains_on_several_data_sets_together_and_refuses_mixed_la
     assert network.metadata['label_mapping'] == 'people'     # the older set's labels are taken as its day's
     with pytest.raises(SystemExit, match=r'labelled by different AU mappings \(people, renders\)'):
         train_command.run(parser.parse_args([new, other, '-o', str(out), '--epochs', '2']))
+
+
+def test_reduced_face_fit_samples_resumably_and_fits_a_face_that_loads(tmp_path):
+    """`python -m face_controller.reduced_face_fit`: a killed sampling run resumes by chunk without redoing
+    the chunks it kept, a folder made with other settings is refused, and `fit` writes a reduced face that
+    loads with its held-out distance from the full solve."""
+    from face_controller import reduced_face_fit as fitting
+    from face_sim.muscles import neutral_activation
+    from face_sim.reduced_face import ReducedFace
+    from face_sim.tissue import FaceModel
+    folder = tmp_path / 'faces'
+    fitting.sample(folder, count=60, iterations=20, workers=1, progress=False)     # chunks of 50 and 10
+    kept = (folder / 'chunk_00000.npz').stat().st_mtime_ns
+    (folder / 'chunk_00001.npz').unlink()                                          # as if killed in it
+    fitting.sample(folder, count=60, iterations=20, workers=1, progress=False)
+    assert (folder / 'chunk_00000.npz').stat().st_mtime_ns == kept
+    assert sorted(fitting.load_samples(folder)['index']) == list(range(60))
+    with pytest.raises(ValueError, match='other settings'):
+        fitting.sample(folder, count=60, iterations=40, workers=1, progress=False)
+    info = fitting.fit(folder, tmp_path / 'reduced.npz', components=8, hidden=16, epochs=30, progress=False)
+    assert info['held_out']['samples'] == 6 and info['held_out']['node_median_mm'] > 0
+    reduced = ReducedFace(FaceModel(), tmp_path / 'reduced.npz')
+    assert reduced.info['held_out'] == info['held_out']
+    assert np.all(np.isfinite(reduced.step(neutral_activation())))

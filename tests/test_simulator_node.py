@@ -143,3 +143,28 @@ def test_an_unknown_face_model_stops_the_simulator_with_its_name(node_processes)
     assert process.wait(60) == 2
     log = node_processes.log(process)
     assert "face_model must be 'full'" in log and "'tissue'" in log, log[-2000:]
+
+
+def test_every_activation_gets_its_frame(node_processes, ros_node):
+    """render_on_activation: 30 activations a second, each with its own stamp, reach face/image each in a frame
+    of its own, though the slots run at 10 Hz (slots alone could show at most a third of them)."""
+    from face_sim.muscles import ACTUATOR_NAMES, neutral_activation
+    from neuroface_msgs.msg import MuscleActivations
+    from neuroface.ros_messages import muscle_activations
+    frames = []
+    ros_node.create_subscription(Image, 'face/image', frames.append, 100)
+    publisher = ros_node.create_publisher(MuscleActivations, 'face/muscle_activations', 100)
+    node_processes.start('simulator', params={'mesh_rate_hz': 0.0, 'frame_rate_hz': 10.0, 'skeleton_rate_hz': 0.0})
+    assert ros_node.spin_until(lambda: len(frames) >= 3, timeout=60)
+    sent = []
+    activation = neutral_activation()
+    for k in range(90):
+        activation[list(ACTUATOR_NAMES).index('jaw_rotation')] = 0.5 * (1 + np.sin(k / 5))
+        stamp = ros_node.get_clock().now().to_msg()
+        sent.append(stamp_seconds(stamp))
+        publisher.publish(muscle_activations(ACTUATOR_NAMES, activation, stamp))
+        ros_node.spin_until(lambda: False, timeout=1 / 30)
+    ros_node.spin_until(lambda: False, timeout=1.0)
+    shown = {stamp_seconds(f.header.stamp) for f in frames}
+    reached = sum(1 for s in sent if s in shown)
+    assert reached >= 0.75 * len(sent), f'{reached} of {len(sent)} activations shown in a frame of their own'

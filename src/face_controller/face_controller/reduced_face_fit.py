@@ -156,7 +156,8 @@ def distance_report(reduced, activations, skins):
     med, mx = np.median(per_node, axis=1), per_node.max(axis=1)
     return {'samples': int(len(per_node)), 'node_median_mm': float(np.median(med)),
             'node_max_mm_median': float(np.median(mx)), 'node_max_mm_p90': float(np.percentile(mx, 90)),
-            'node_max_mm_max': float(mx.max()), 'node_p99_mm_median': float(np.median(np.percentile(per_node, 99, axis=1))),
+            'node_max_mm_max': float(mx.max()),
+            'node_p99_mm_median': float(np.median(np.percentile(per_node, 99, axis=1))),
             'samples_within_1mm_everywhere': float((mx <= 1.0).mean())}
 
 
