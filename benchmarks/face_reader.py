@@ -54,6 +54,8 @@ def main():
     parser.add_argument('--out', default='out/face_reader', help='folder for renders, table and sheet')
     parser.add_argument('--head', choices=('config', 'on', 'off'), default='config',
                         help='draw the head, neck and shoulders (config/face/head.yaml enabled), force it on, or off')
+    parser.add_argument('--face-model', choices=('full', 'reduced'), default='full',
+                        help="the tissue solve (default) or the live graph's reduced face (face_sim.reduced_face)")
     parser.add_argument('--json', action='store_true', help='print only the JSON object')
     args = parser.parse_args()
     from face_controller.face_pipeline import rendered_neutral_features
@@ -67,6 +69,9 @@ def main():
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     model = FaceModel()
+    if args.face_model == 'reduced':
+        from face_sim.reduced_face import ReducedFace
+        model = ReducedFace(model)
     from face_sim.head_scene import load_head_config
     head = load_head_config()
     if args.head != 'config':
