@@ -46,14 +46,18 @@ def changed(activations, gain=1.0, scales=()):
     return np.clip(out, 0.0, 1.0)
 
 
-def replay(activations, head_deg, path, fps):
-    """Each frame stepped as a video frame and drawn through the portrait camera into the mp4 `path`."""
+def replay(activations, head_deg, path, fps, face_model='full'):
+    """Each frame stepped as a video frame (the tissue solve, or the live graph's reduced face) and drawn
+    through the portrait camera into the mp4 `path`."""
     import cv2
     from face_sim.renderer import FaceRenderer
     from face_sim.tissue import FaceModel
     from neck_controller.head_target import face_rotation_from_neck
     from neck_controller.posture import euler_to_matrix
     model = FaceModel()
+    if face_model == 'reduced':
+        from face_sim.reduced_face import ReducedFace
+        model = ReducedFace(model)
     renderer = FaceRenderer(256, 256, model=model)
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*'mp4v'), fps, (256, 256))
     for activation, angles in zip(activations, head_deg):
@@ -71,6 +75,8 @@ def main():
     parser.add_argument('--gain', type=float, default=1.0, help='move every activation this many times as far from neutral')
     parser.add_argument('--scale', action='append', default=[], metavar='PREFIX=FACTOR',
                         help='multiply the actuators whose names start with PREFIX (repeatable)')
+    parser.add_argument('--face-model', choices=('full', 'reduced'), default='full',
+                        help="the tissue solve (default) or the live graph's reduced face (face_sim.reduced_face)")
     parser.add_argument('--out', type=Path, default=Path('out/face_replay'))
     parser.add_argument('--json', action='store_true')
     args = parser.parse_args()
@@ -89,8 +95,9 @@ def main():
     capture.release()
     args.out.mkdir(parents=True, exist_ok=True)
     avatar = args.out / 'avatar.mp4'
-    replay(changed(activations, args.gain, scales), head_deg, avatar, fps)
-    result = {'activations': str(args.activations), 'source': str(args.source), 'gain': args.gain,
+    replay(changed(activations, args.gain, scales), head_deg, avatar, fps, args.face_model)
+    result = {'activations': str(args.activations), 'source': str(args.source), 'face_model': args.face_model,
+              'gain': args.gain,
               'scale': dict(scales), 'avatar': str(avatar),
               **read_both_halves(args.openface, None, args.source, avatar)}   # as `neuroface transfer --reader`
     r = result.get('au_correlation', {})

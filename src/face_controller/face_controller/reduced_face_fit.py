@@ -84,8 +84,9 @@ def load_samples(folder):
 
 def residuals(model, activations, skins):
     """Epidermis minus the rest surface carried by the jaw, flattened (n, 3N)."""
-    from face_sim.reduced_face import carried_rest_surface
-    return np.stack([(s - carried_rest_surface(model, a)).ravel() for a, s in zip(activations, skins)])
+    from face_sim.reduced_face import carried_rest_surface, jaw_pose_of
+    return np.stack([(s - carried_rest_surface(model, jaw_pose_of(model, a))).ravel()
+                     for a, s in zip(activations, skins)])
 
 
 def fit(folder, out, components=96, hidden=256, epochs=3000, holdout=10, seed=0, progress=True):

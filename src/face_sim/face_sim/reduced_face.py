@@ -28,9 +28,14 @@ def face_config_digests():
     return {name: hashlib.sha256(config_file(name).read_bytes()).hexdigest() for name in FACE_CONFIG}
 
 
-def carried_rest_surface(model, activation):
-    """The rest epidermis moved as the full model moves its skull for this activation's jaw."""
-    R, t = model.jaw_transform(*activation[N_MUSCLES:N_MUSCLES + 3])
+def jaw_pose_of(model, activation):
+    """(R, t) of the jaw for this activation vector (its last three entries), as the full model poses it."""
+    return model.jaw_transform(*activation[N_MUSCLES:N_MUSCLES + 3])
+
+
+def carried_rest_surface(model, jaw_pose):
+    """The rest epidermis moved as the full model moves its skull for the jaw at `jaw_pose` (R, t)."""
+    R, t = jaw_pose
     rest_skull = model.rest_skull[:model.n_surface]
     w = model.jaw_weight[:model.n_surface, None]
     return model.rest_skin + w * (rest_skull @ R.T + t - rest_skull)
@@ -66,17 +71,20 @@ class ReducedFace:
 
     def surface_for(self, activation):
         activation = self.model._check(activation)
+        return self._surface(activation, jaw_pose_of(self.model, activation))
+
+    def _surface(self, activation, jaw_pose):
         h = activation.astype(np.float32)
         for w, b in self._layers[:-1]:
             h = np.tanh(h @ w + b)
         w, b = self._layers[-1]
         residual = ((h @ w + b) @ self._basis + self._mean).reshape(-1, 3)
-        return carried_rest_surface(self.model, activation) + residual
+        return carried_rest_surface(self.model, jaw_pose) + residual
 
     def step(self, activation, iterations=None):
         activation = self.model._check(activation)
-        self._skin = self.surface_for(activation)
-        self._jaw = self.model.jaw_transform(*activation[N_MUSCLES:N_MUSCLES + 3])
+        self._jaw = jaw_pose_of(self.model, activation)
+        self._skin = self._surface(activation, self._jaw)
         self.last_activation = activation
         return self._skin
 
