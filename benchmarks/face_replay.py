@@ -47,8 +47,9 @@ def changed(activations, gain=1.0, scales=()):
 
 
 def replay(activations, head_deg, path, fps, face_model='full'):
-    """Each frame stepped as a video frame (the tissue solve, or the live graph's reduced face) and drawn
-    through the portrait camera into the mp4 `path`."""
+    """Each frame stepped as a video frame (the tissue solve, or the live graph's reduced face), or settled
+    (`settled`: up to 60 iterations warm-started from the frame before, as the reduced face's fit samples
+    were), and drawn through the portrait camera into the mp4 `path`."""
     import cv2
     from face_sim.renderer import FaceRenderer
     from face_sim.tissue import FaceModel
@@ -61,7 +62,10 @@ def replay(activations, head_deg, path, fps, face_model='full'):
     renderer = FaceRenderer(256, 256, model=model)
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*'mp4v'), fps, (256, 256))
     for activation, angles in zip(activations, head_deg):
-        model.step(activation)
+        if face_model == 'settled':
+            model.settle(activation, max_iterations=60)
+        else:
+            model.step(activation)
         renderer.render(head_rotation=face_rotation_from_neck(euler_to_matrix(np.deg2rad(angles))))
         writer.write(np.ascontiguousarray(renderer.portrait()[:, :, ::-1]))
     writer.release()
@@ -75,7 +79,7 @@ def main():
     parser.add_argument('--gain', type=float, default=1.0, help='move every activation this many times as far from neutral')
     parser.add_argument('--scale', action='append', default=[], metavar='PREFIX=FACTOR',
                         help='multiply the actuators whose names start with PREFIX (repeatable)')
-    parser.add_argument('--face-model', choices=('full', 'reduced'), default='full',
+    parser.add_argument('--face-model', choices=('full', 'reduced', 'settled'), default='full',
                         help="the tissue solve (default) or the live graph's reduced face (face_sim.reduced_face)")
     parser.add_argument('--out', type=Path, default=Path('out/face_replay'))
     parser.add_argument('--json', action='store_true')

@@ -373,23 +373,34 @@ def test_train_command_trains_on_several_data_sets_together_and_refuses_mixed_la
 
 def test_reduced_face_fit_samples_resumably_and_fits_a_face_that_loads(tmp_path):
     """`python -m face_controller.reduced_face_fit`: a killed sampling run resumes by chunk without redoing
-    the chunks it kept, a folder made with other settings is refused, and `fit` writes a reduced face that
-    loads with its held-out distance from the full solve."""
+    the chunks it kept, a folder made with other settings is refused, the network's draws are the shipped
+    network's outputs, and `fit` writes a reduced face that loads with its held-out distance from the full
+    solve, reported for the network's draws too."""
     from face_controller import reduced_face_fit as fitting
+    from face_controller.network import ExpressionNetwork, default_weights_path
     from face_sim.muscles import neutral_activation
     from face_sim.reduced_face import ReducedFace
     from face_sim.tissue import FaceModel
     folder = tmp_path / 'faces'
-    fitting.sample(folder, count=60, iterations=20, workers=1, progress=False)     # chunks of 50 and 10
+    settings = dict(count=60, network_count=20, iterations=20, workers=1, progress=False)
+    fitting.sample(folder, **settings)                     # chunks of 50 and 10 sampler draws, 20 network draws
     kept = (folder / 'chunk_00000.npz').stat().st_mtime_ns
-    (folder / 'chunk_00001.npz').unlink()                                          # as if killed in it
-    fitting.sample(folder, count=60, iterations=20, workers=1, progress=False)
+    (folder / 'chunk_00001.npz').unlink()                  # as if killed in it
+    fitting.sample(folder, **settings)
     assert (folder / 'chunk_00000.npz').stat().st_mtime_ns == kept
-    assert sorted(fitting.load_samples(folder)['index']) == list(range(60))
+    samples = fitting.load_samples(folder)
+    assert sorted(samples['index']) == list(range(80))
+    network = ExpressionNetwork.load(default_weights_path())
+    by_network = samples['activations'][samples['index'] >= 60]
+    assert np.array_equal(by_network[0], fitting.network_draw(network, np.random.default_rng([0, 60, 1])))
+    # dense, as the live graph's activations are: far more muscles on at once than the sampler turns on
+    dense = lambda a: (a[:, :52] > 0.1).sum(axis=1).mean()
+    assert dense(by_network) > 1.5 * dense(samples['activations'][samples['index'] < 60])
     with pytest.raises(ValueError, match='other settings'):
-        fitting.sample(folder, count=60, iterations=40, workers=1, progress=False)
+        fitting.sample(folder, **{**settings, 'iterations': 40})
     info = fitting.fit(folder, tmp_path / 'reduced.npz', components=8, hidden=16, epochs=30, progress=False)
-    assert info['held_out']['samples'] == 6 and info['held_out']['node_median_mm'] > 0
+    assert info['held_out']['samples'] == 8 and info['held_out']['node_median_mm'] > 0
+    assert info['held_out']['network_draws']['samples'] == 2 and info['network_draws'] == 20
     reduced = ReducedFace(FaceModel(), tmp_path / 'reduced.npz')
     assert reduced.info['held_out'] == info['held_out']
     assert np.all(np.isfinite(reduced.step(neutral_activation())))

@@ -1,15 +1,19 @@
 """Fit the reduced face (face_sim.reduced_face) to the full tissue solve over the training sampler's
 distribution, and measure how far it strays from it.
 
-    python -m face_controller.reduced_face_fit sample DIR --count 4000      # settled faces, resumable by chunk
+    python -m face_controller.reduced_face_fit sample DIR --count 4000 --network-count 4000   # settled faces, resumable
     python -m face_controller.reduced_face_fit fit DIR [-o PATH]            # PCA + MLP; prints the held-out distance
 
-`sample` draws activation vectors as `neuroface generate` does (ExpressionSampler, rng([seed, i])), settles
-each with the full FaceModel (`--iterations`, warm-started in order of total activation within a chunk,
-each chunk from rest) and keeps the shown epidermis. A chunk file is written whole or not at all, so a
-killed run resumes where it stopped. `fit` keeps every `holdout`-th sample out of the fit and reports the
-distance of the reduced surface from the full one on them, per sample: the median and the maximum over the
-nodes, in mm.
+`sample` draws activation vectors as `neuroface generate` does (ExpressionSampler, rng([seed, i])) for
+`--count` samples, then `--network-count` more as the live graph makes them: the shipped expression network's
+output for random AU vectors (each AU 0-5 on the network's scale, present with a probability drawn per
+sample). The network's outputs are dense (about 30 of the 52 muscles over .1, where the sampler's draws have
+about 11), and a fit of the sampler's draws alone strayed three times as far from the full solve on a real
+transfer's activations. Each draw is settled with the full FaceModel (`--iterations`, warm-started in order
+of total activation within a chunk, each chunk from rest) and the shown epidermis kept. A chunk file is
+written whole or not at all, so a killed run resumes where it stopped. `fit` keeps every `holdout`-th sample
+out of the fit and reports the distance of the reduced surface from the full one on them, per sample (the
+median and the maximum over the nodes, in mm), for all of them and for the network's draws alone.
 """
 import argparse
 import json
@@ -26,18 +30,31 @@ def _chunk_path(folder, chunk):
     return Path(folder) / f'chunk_{chunk:05d}.npz'
 
 
+def network_draw(network, rng):
+    """The network's activations for a random AU vector: each AU present with a probability drawn from
+    [.2, .8], at a level uniform on the network's normalized 0-5 scale."""
+    aus = rng.uniform(0.0, 5.0, len(network.au_names)) * (rng.random(len(network.au_names)) < rng.uniform(0.2, 0.8))
+    return network.activations(aus)
+
+
+def _draw(i, seed, count, sampler, network):
+    if i < count:
+        return sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, CHUNK))[0]
+    return network_draw(network, np.random.default_rng([seed, i, 1]))
+
+
 def _settle_chunk(job):
-    folder, chunk, seed, count, iterations = job
+    folder, chunk, start, stop, seed, count, iterations, network_path = job
     global _model
     from face_controller.expressions import ExpressionSampler
+    from face_controller.network import ExpressionNetwork
     from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
     from face_sim.tissue import FaceModel
     if _model is None:
         _model = FaceModel()
     sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
-    start, stop = chunk * CHUNK, min((chunk + 1) * CHUNK, count)
-    drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, CHUNK))[0]
-             for i in range(start, stop)}
+    network = ExpressionNetwork.load(network_path) if stop > count else None
+    drawn = {i: _draw(i, seed, count, sampler, network) for i in range(start, stop)}
     skins = {}
     _model.reset()
     for i in sorted(drawn, key=lambda k: drawn[k].sum()):
@@ -51,13 +68,22 @@ def _settle_chunk(job):
     return stop - start
 
 
-def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True):
+def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True, network_count=0, network=None):
+    """Settle `count` sampler draws and `network_count` network draws (indices from `count` on) into
+    chunk files in `folder`; `network`: the weight file (default the shipped one)."""
+    import hashlib
     from tqdm import tqdm
+    from face_controller.network import default_weights_path
     from face_sim.reduced_face import face_config_digests
     folder = Path(folder)
+    network = Path(network or default_weights_path())
+    if network_count and not network.is_file():
+        raise FileNotFoundError(f'{network}: no such network weight file (--network)')
     folder.mkdir(parents=True, exist_ok=True)
     meta = {'count': count, 'seed': seed, 'iterations': iterations, 'chunk': CHUNK,
-            'config_sha256': face_config_digests()}
+            'config_sha256': face_config_digests(), 'network_count': network_count,
+            'network_sha256': hashlib.sha256(network.read_bytes()).hexdigest() if network_count else None}
+    total = count + network_count
     meta_path = folder / 'metadata.json'
     if meta_path.is_file():
         old = json.loads(meta_path.read_text())
@@ -65,11 +91,15 @@ def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True):
             raise ValueError(f'{folder} holds samples made with other settings or another face '
                              f'({old}); use another folder')
     meta_path.write_text(json.dumps(meta, indent=1))
-    chunks = [c for c in range(int(np.ceil(count / CHUNK))) if not _chunk_path(folder, c).is_file()]
-    bar = tqdm(total=count, initial=count - sum(min(CHUNK, count - c * CHUNK) for c in chunks), unit='face',
+    # a chunk holds sampler draws or network draws, never both
+    bounds = [(a, min(a + CHUNK, count)) for a in range(0, count, CHUNK)]
+    bounds += [(a, min(a + CHUNK, total)) for a in range(count, total, CHUNK)]
+    todo = [(c, a, b) for c, (a, b) in enumerate(bounds) if not _chunk_path(folder, c).is_file()]
+    bar = tqdm(total=total, initial=total - sum(b - a for _, a, b in todo), unit='face',
                desc='settle', disable=not progress)
+    jobs = [(str(folder), c, a, b, seed, count, iterations, str(network)) for c, a, b in todo]
     with ProcessPoolExecutor(workers) as pool:
-        for done in pool.map(_settle_chunk, [(str(folder), c, seed, count, iterations) for c in chunks]):
+        for done in pool.map(_settle_chunk, jobs):
             bar.update(done)
     bar.close()
 
@@ -139,11 +169,16 @@ def fit(folder, out, components=96, hidden=256, epochs=3000, holdout=10, seed=0,
     arrays = {k: v.astype(np.float16 if k == 'basis' else np.float32) for k, v in arrays.items()}
     info = {'samples': int(len(res)), 'train': int(train.sum()), 'test': int(test.sum()),
             'components': components, 'hidden': hidden, 'epochs': epochs, 'pca_variance_kept': explained,
-            'settle_iterations': meta['iterations'], 'config_sha256': face_config_digests()}
+            'settle_iterations': meta['iterations'], 'network_draws': int(meta.get('network_count', 0)),
+            'network_sha256': meta.get('network_sha256'), 'config_sha256': face_config_digests()}
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out, **arrays, info=json.dumps(info))
     reduced = ReducedFace(model, out)
     report = distance_report(reduced, data['activations'][test], data['skin'][test])
+    drawn_by_network = test & (data['index'] >= meta['count'])
+    if drawn_by_network.any():
+        report['network_draws'] = distance_report(reduced, data['activations'][drawn_by_network],
+                                                  data['skin'][drawn_by_network])
     pca_only = np.linalg.norm(((coeff[test] @ basis + mean) - res[test]).reshape(test.sum(), -1, 3), axis=2) * 10
     report['pca_alone_max_mm_median'] = float(np.median(pca_only.max(axis=1)))
     info['held_out'] = report   # kept in the file: benchmarks/face.py prints it
@@ -171,6 +206,9 @@ def main(argv=None):
     s.add_argument('--seed', type=int, default=0)
     s.add_argument('--iterations', type=int, default=60)
     s.add_argument('--workers', type=int, default=2)
+    s.add_argument('--network-count', type=int, default=4000,
+                   help="draws of the expression network's outputs, after the sampler's (0: none)")
+    s.add_argument('--network', help='weight file of those draws (default: the shipped network)')
     f = sub.add_parser('fit')
     f.add_argument('folder')
     from face_sim.reduced_face import DEFAULT_PATH
@@ -180,7 +218,8 @@ def main(argv=None):
     f.add_argument('--epochs', type=int, default=3000)
     args = parser.parse_args(argv)
     if args.command == 'sample':
-        sample(args.folder, args.count, args.seed, args.iterations, args.workers)
+        sample(args.folder, args.count, args.seed, args.iterations, args.workers, network_count=args.network_count,
+               network=args.network)
     else:
         print(json.dumps(fit(args.folder, args.out, args.components, args.hidden, args.epochs), indent=1))
 
