@@ -302,7 +302,8 @@ def test_reduced_face_is_fitted_to_this_face_and_stays_near_its_solve(model):
     """The shipped reduced face (face_sim/data/reduced_face.npz) belongs to today's config/face (a changed
     face refuses it: refit with `python -m face_controller.reduced_face_fit`), and on draws of the training
     sampler it never fitted (seed 777) it shows the full solve's surface: median node distance well under
-    a millimetre, 99 % of the nodes within about one."""
+    a millimetre, 99 % of the nodes within about one; the same on draws of the expression network's own
+    outputs (the live graph's activations)."""
     from face_controller.expressions import ExpressionSampler
     from face_sim.reduced_face import ReducedFace
     reduced = ReducedFace(model)
