@@ -22,7 +22,9 @@ folds:                       # darkening where the skin folds (the mesh is too c
   crease_gain: 8.0           # per cm of concavity beyond rest (neighbours' mean above the vertex) ...
   crease_dead_zone_cm: 0.005 # ... beyond this
   smoothing_passes: 2        # neighbour averaging of the darkening (the raw field shows the mesh's triangles)
-  max_darkening: 0.45        # soft limit (tanh) of the fraction of light taken away
+  max_darkening: 0.25        # soft limit (tanh) of the fraction of light taken away. At .45 (sessions 10-19) broad dark
+                             # patches: stills read more AU12 (joy 1.44 vs 1.22), but OpenFace on the WolfgangLanger
+                             # transfer .494 / .455 median / mean r against .585 / .493 (docs/face.md, session 20)
 background: [0.55, 0.6, 0.65]
 texture:
   size: 512
