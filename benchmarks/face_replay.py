@@ -80,7 +80,8 @@ def main():
     parser.add_argument('--scale', action='append', default=[], metavar='PREFIX=FACTOR',
                         help='multiply the actuators whose names start with PREFIX (repeatable)')
     parser.add_argument('--face-model', choices=('full', 'reduced', 'settled'), default='full',
-                        help="the tissue solve (default) or the live graph's reduced face (face_sim.reduced_face)")
+                        help="the tissue solve's video step (default), each frame settled, or the live graph's "
+                             "reduced face (face_sim.reduced_face)")
     parser.add_argument('--out', type=Path, default=Path('out/face_replay'))
     parser.add_argument('--json', action='store_true')
     args = parser.parse_args()

@@ -305,35 +305,33 @@ def test_reduced_face_is_fitted_to_this_face_and_stays_near_its_solve(model):
     a millimetre, 99 % of the nodes within about one; the same on draws of the expression network's own
     outputs (the live graph's activations)."""
     from face_controller.expressions import ExpressionSampler
+    from face_controller.network import ExpressionNetwork, default_weights_path
+    from face_controller.reduced_face_fit import network_draw
     from face_sim.reduced_face import ReducedFace
     reduced = ReducedFace(model)
-    sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
-    medians, p99 = [], []
-    for i in range(6):
-        activation = sampler.sample(np.random.default_rng([777, i]), sampler.label_of(i, 1))[0]
+
+    def distances(activations):
+        """Per activation: the median and the 99th-percentile node distance (mm) from a 200-iteration settle."""
+        medians, p99 = [], []
+        for activation in activations:
+            model.reset()
+            full = model.settle(activation, max_iterations=200)
+            distance = np.linalg.norm(reduced.settle(activation) - full, axis=1) * 10
+            medians.append(np.median(distance))
+            p99.append(np.percentile(distance, 99))
         model.reset()
-        full = model.settle(activation, max_iterations=200)
-        distance = np.linalg.norm(reduced.settle(activation) - full, axis=1) * 10   # mm
-        medians.append(np.median(distance))
-        p99.append(np.percentile(distance, 99))
-    model.reset()
+        return medians, p99
+
+    sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
+    medians, p99 = distances(sampler.sample(np.random.default_rng([777, i]), sampler.label_of(i, 1))[0]
+                             for i in range(6))
     assert np.median(medians) < 0.3, f'median node distance {np.round(medians, 3)} mm'
     assert np.median(p99) < 1.5, f'99th-percentile node distance {np.round(p99, 2)} mm'
     # the live graph's activations are the network's, far denser than the sampler's draws: session 19's fit,
     # made on the sampler's alone, gives .40 / 1.87 mm here (and .41 mm at the median node on a real transfer,
     # docs/graph.md)
-    from face_controller.network import ExpressionNetwork, default_weights_path
-    from face_controller.reduced_face_fit import network_draw
     network = ExpressionNetwork.load(default_weights_path())
-    medians, p99 = [], []
-    for i in range(6):
-        activation = network_draw(network, np.random.default_rng([777, i, 1]))
-        model.reset()
-        full = model.settle(activation, max_iterations=200)
-        distance = np.linalg.norm(reduced.settle(activation) - full, axis=1) * 10
-        medians.append(np.median(distance))
-        p99.append(np.percentile(distance, 99))
-    model.reset()
+    medians, p99 = distances(network_draw(network, np.random.default_rng([777, i, 1])) for i in range(6))
     assert np.median(medians) < 0.3, f'network draws: median node distance {np.round(medians, 3)} mm'
     assert np.median(p99) < 1.6, f'network draws: 99th-percentile node distance {np.round(p99, 2)} mm'
     # the jaw's pose (the teeth the renderer draws) is the full model's

@@ -68,7 +68,7 @@ def _settle_chunk(job):
     return stop - start
 
 
-def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True, network_count=0, network=None):
+def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True, network_count=4000, network=None):
     """Settle `count` sampler draws and `network_count` network draws (indices from `count` on) into
     chunk files in `folder`; `network`: the weight file (default the shipped one)."""
     import hashlib
