@@ -82,6 +82,7 @@ def reduced_figures(model, trajectory, samples):
     on the same trajectory, its fit's held-out distance from the full solve (from the file), and the distance
     here on `samples` draws of the training sampler (seed 4242), each settled 200 iterations from rest."""
     from face_controller.expressions import ExpressionSampler
+    from face_controller.reduced_face_fit import distance_report
     from face_sim.muscles import ACTUATOR_NAMES, MUSCLE_NAMES
     from face_sim.reduced_face import ReducedFace
     from face_sim.renderer import FaceRenderer
@@ -97,21 +98,20 @@ def reduced_figures(model, trajectory, samples):
             renderer.render()
         rates.append(30 / (time.perf_counter() - t0))
     sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
-    per_sample = []
-    for i in range(samples):
-        a = sampler.sample(np.random.default_rng([4242, i]), sampler.label_of(i, 1))[0]
+    draws = [sampler.sample(np.random.default_rng([4242, i]), sampler.label_of(i, 1))[0] for i in range(samples)]
+    skins = []
+    for a in draws:
         model.reset()
-        d = np.linalg.norm(reduced.settle(a) - model.settle(a, max_iterations=200), axis=1) * 10
-        per_sample.append((np.median(d), np.percentile(d, 99), d.max()))
+        skins.append(model.settle(a, max_iterations=200).copy())
     model.reset()
-    med, p99, mx = np.array(per_sample).T
+    d = distance_report(reduced, draws, skins)
     return {'step_ms_median': round(1e3 * float(np.median(steps)), 3),
             'step_render_fps_256': round(float(np.median(rates)), 1),
             'fit_held_out_mm': reduced.info.get('held_out'),
-            'distance_to_200_iteration_settle_mm': {'samples': samples, 'node_median': round(float(np.median(med)), 3),
-                                                    'node_p99_median': round(float(np.median(p99)), 3),
-                                                    'node_max_median': round(float(np.median(mx)), 3),
-                                                    'node_max_max': round(float(mx.max()), 3)}}
+            'distance_to_200_iteration_settle_mm': {'samples': samples, 'node_median': round(d['node_median_mm'], 3),
+                                                    'node_p99_median': round(d['node_p99_mm_median'], 3),
+                                                    'node_max_median': round(d['node_max_mm_median'], 3),
+                                                    'node_max_max': round(d['node_max_mm_max'], 3)}}
 
 
 if __name__ == '__main__':

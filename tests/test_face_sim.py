@@ -306,34 +306,34 @@ def test_reduced_face_is_fitted_to_this_face_and_stays_near_its_solve(model):
     outputs (the live graph's activations)."""
     from face_controller.expressions import ExpressionSampler
     from face_controller.network import ExpressionNetwork, default_weights_path
-    from face_controller.reduced_face_fit import network_draw
+    from face_controller.reduced_face_fit import distance_report, network_draw
     from face_sim.reduced_face import ReducedFace
     reduced = ReducedFace(model)
 
     def distances(activations):
-        """Per activation: the median and the 99th-percentile node distance (mm) from a 200-iteration settle."""
-        medians, p99 = [], []
+        """Median over the draws of each draw's median and 99th-percentile node distance (mm) from a
+        200-iteration settle from rest (reduced_face_fit.distance_report)."""
+        activations = list(activations)
+        skins = []
         for activation in activations:
             model.reset()
-            full = model.settle(activation, max_iterations=200)
-            distance = np.linalg.norm(reduced.settle(activation) - full, axis=1) * 10
-            medians.append(np.median(distance))
-            p99.append(np.percentile(distance, 99))
+            skins.append(model.settle(activation, max_iterations=200).copy())
         model.reset()
-        return medians, p99
+        report = distance_report(reduced, activations, skins)
+        return report['node_median_mm'], report['node_p99_mm_median']
 
     sampler = ExpressionSampler(ACTUATOR_NAMES, MUSCLE_NAMES)
-    medians, p99 = distances(sampler.sample(np.random.default_rng([777, i]), sampler.label_of(i, 1))[0]
-                             for i in range(6))
-    assert np.median(medians) < 0.3, f'median node distance {np.round(medians, 3)} mm'
-    assert np.median(p99) < 1.5, f'99th-percentile node distance {np.round(p99, 2)} mm'
+    median, p99 = distances(sampler.sample(np.random.default_rng([777, i]), sampler.label_of(i, 1))[0]
+                            for i in range(6))
+    assert median < 0.3, f'median node distance {median:.3f} mm'
+    assert p99 < 1.5, f'99th-percentile node distance {p99:.2f} mm'
     # the live graph's activations are the network's, far denser than the sampler's draws: session 19's fit,
     # made on the sampler's alone, gives .40 / 1.87 mm here (and .41 mm at the median node on a real transfer,
     # docs/graph.md)
     network = ExpressionNetwork.load(default_weights_path())
-    medians, p99 = distances(network_draw(network, np.random.default_rng([777, i, 1])) for i in range(6))
-    assert np.median(medians) < 0.3, f'network draws: median node distance {np.round(medians, 3)} mm'
-    assert np.median(p99) < 1.6, f'network draws: 99th-percentile node distance {np.round(p99, 2)} mm'
+    median, p99 = distances(network_draw(network, np.random.default_rng([777, i, 1])) for i in range(6))
+    assert median < 0.3, f'network draws: median node distance {median:.3f} mm'
+    assert p99 < 1.6, f'network draws: 99th-percentile node distance {p99:.2f} mm'
     # the jaw's pose (the teeth the renderer draws) is the full model's
     jaw_open = neutral_activation()
     jaw_open[N_MUSCLES] = 1.0
