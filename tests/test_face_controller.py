@@ -116,6 +116,42 @@ def test_generation_resumes_without_duplicates(tmp_path, ray_loopback):
     assert np.abs(other['aus'] - after['aus']).max() > 0.05
 
 
+def test_generation_adds_network_draws_in_chunks_of_their_own(tmp_path, ray_loopback):
+    """`generate --network-count`: after the sampler's samples, the network's activations for random inputs, in
+    their own chunks, resumable; another network or count is refused on resume."""
+    from face_controller.dataset import generate, load
+    from face_controller.network import AUXILIARY, ExpressionNetwork, default_weights_path, random_network_input
+    folder = tmp_path / 'ds'
+    first = generate(folder, count=3, seed=5, workers=1, width=192, height=192, progress=False, chunk=2,
+                     network_count=3)
+    assert first['samples'] == 6 and first['chunks_generated_now'] == 4    # 2 + 1 sampler, 2 + 1 network
+    data = load(folder)
+    assert data['index'].tolist() == list(range(6))
+    assert 'network' not in data['label'][:3].tolist() and data['label'][3:].tolist() == ['network'] * 3
+    network = ExpressionNetwork.load(default_weights_path())
+    out = network.forward(random_network_input(len(network.au_names), np.random.default_rng([5, 4, 1])))
+    keep = [k for k, n in enumerate(network.output_names) if n != AUXILIARY]
+    np.testing.assert_allclose(data['activations'][4], np.clip(out[keep], 0, 1))
+    assert data['intensity'][4] == pytest.approx(np.clip(out[network.output_names.index(AUXILIARY)], 0, 1))
+    # the network's mixes are denser than the sampler's
+    assert (data['activations'][3:] > 0.1).sum(axis=1).mean() > (data['activations'][:3] > 0.1).sum(axis=1).mean()
+    (folder / 'chunks' / 'chunk_00003.npz').unlink()             # a network chunk lost: redone alike
+    again = generate(folder, count=3, seed=5, workers=1, width=192, height=192, progress=False, chunk=2,
+                     network_count=3)
+    assert again['chunks_generated_now'] == 1
+    np.testing.assert_array_equal(load(folder)['activations'], data['activations'])
+    with pytest.raises(ValueError, match='network_count=3, asked for 4'):
+        generate(folder, count=3, seed=5, workers=1, width=192, height=192, progress=False, chunk=2, network_count=4)
+    other = tmp_path / 'other.npz'
+    network.ensemble([ExpressionNetwork(network.members[0], network.au_low, network.au_high, network.output_names,
+                                        network.au_names)]).save(other)
+    with pytest.raises(ValueError, match='network_sha256'):
+        generate(folder, count=3, seed=5, workers=1, width=192, height=192, progress=False, chunk=2,
+                 network_count=3, network=other)
+    with pytest.raises(FileNotFoundError, match='no-such.npz'):
+        generate(tmp_path / 'ds2', count=3, network_count=3, network=tmp_path / 'no-such.npz', progress=False)
+
+
 def test_relabel_refuses_a_data_set_without_features():
     from face_controller.dataset import relabel
     from face_perception.action_units import AUMapping

@@ -6,8 +6,8 @@ Format (a folder):
   chunks/chunk_NNNNN.npz one file per CHUNK samples, one expression per chunk in turn (so any
                          prefix is balanced), written atomically (temp file + rename):
       index (n,) int       global sample index; sample i always uses rng([seed, i])
-      label (n,) str       expression, 'first+second' for a blend, 'random' or 'neutral'
-      intensity (n,)       the sample's s
+      label (n,) str       expression, 'first+second' for a blend, 'random', 'neutral', or 'network'
+      intensity (n,)       the sample's s (a network draw: the network's own auxiliary output for its input)
       activations (n, 55)  52 muscles + jaw_rotation, jaw_slide, jaw_twist (ACTUATOR_NAMES order)
       aus (n, 17)          AU intensities (0-5) extracted from the render; 0 where success is 0
       features (n, F)      our extractor's raw features of the render (NaN where success is 0), so that
@@ -19,6 +19,10 @@ Format (a folder):
                            training keeps these samples (leaving them out measured no better)
       iterations (n,) int  tissue iterations the sample's settle ran (rounds of 20 up to generation.yaml's
                            settle_iterations, fewer where a round moved no node more than the tolerance)
+With `network_count` (`neuroface generate --network-count N`), N more samples follow the sampler's `count`
+(indices from `count` on, in chunks of their own): the activations a network (default the shipped one) makes for
+random inputs (face_controller.network.random_network_input), which are denser than the sampler's (about 30
+of the 52 muscles over .1 against 11). They put training pairs where the network works in a transfer.
 Resuming skips complete chunks, so an interrupted run neither duplicates nor corrupts samples; it
 is refused when the settings or any of those config files differ from the ones recorded.
 """
@@ -60,14 +64,17 @@ class _Worker:
 
     @classmethod
     def make_chunk(cls, job):
-        """The arrays of chunk `job` = (folder, chunk, size, seed, count), made from rest."""
-        folder, chunk, size, seed, count = job
-        from face_controller.expressions import ExpressionSampler
+        """The arrays of chunk `job` = (folder, chunk, start, stop, seed, count, size, network), made from rest:
+        samples start..stop-1, the sampler's below `count`, the network's (weight file `network`) from it."""
+        folder, chunk, start, stop, seed, count, size, network = job
         pipeline = cls.pipeline
-        sampler = ExpressionSampler(pipeline.actuator_names, pipeline.muscle_names)
-        start, stop = chunk * size, min((chunk + 1) * size, count)
-        drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
-                 for i in range(start, stop)}
+        if start < count:
+            from face_controller.expressions import ExpressionSampler
+            sampler = ExpressionSampler(pipeline.actuator_names, pipeline.muscle_names)
+            drawn = {i: sampler.sample(np.random.default_rng([seed, i]), sampler.label_of(i, size))
+                     for i in range(start, stop)}
+        else:
+            drawn = _network_draws(network, pipeline.actuator_names, seed, start, stop)
         results, inverted, iterations = {}, {}, {}
         feature_names = pipeline.feature_names
         pipeline.model.reset()  # every chunk starts from rest: a resumed chunk equals an uninterrupted one
@@ -94,6 +101,29 @@ class _Worker:
                 'feature_names': np.array(feature_names)}
 
 
+def _network_draws(path, actuator_names, seed, start, stop):
+    """(activations, intensity, 'network') of samples start..stop-1 drawn from the network at `path`: its
+    output for random_network_input(rng([seed, i, 1])), the intensity its auxiliary output."""
+    from face_controller.network import AUXILIARY, ExpressionNetwork, random_network_input
+    network = ExpressionNetwork.load(path)
+    if network.actuator_names != list(actuator_names):
+        raise ValueError(f'{path}: the network drives other actuators than the face ({len(network.actuator_names)} '
+                         f'outputs, the face has {len(actuator_names)})')
+    drawn = {}
+    for i in range(start, stop):
+        out = network.forward(random_network_input(len(network.au_names), np.random.default_rng([seed, i, 1])))
+        activation = np.clip([out[k] for k, n in enumerate(network.output_names) if n != AUXILIARY], 0.0, 1.0)
+        drawn[i] = (activation, float(np.clip(out[network.output_names.index(AUXILIARY)], 0.0, 1.0)), 'network')
+    return drawn
+
+
+def _chunk_bounds(count, network_count, chunk):
+    """(start, stop) of every chunk: the sampler's samples, then the network's; no chunk holds both."""
+    total = count + network_count
+    return ([(a, min(a + chunk, count)) for a in range(0, count, chunk)]
+            + [(a, min(a + chunk, total)) for a in range(count, total, chunk)])
+
+
 def _write_chunk(job, rows):
     """Write one chunk under a temporary name and rename it: a chunk file is complete or absent."""
     folder, chunk = job[0], job[1]
@@ -109,9 +139,12 @@ def _config_digests():
     return {name: hashlib.sha256(config_file(name).read_bytes()).hexdigest() for name in SAMPLE_CONFIG}
 
 
+RESUME_DEFAULTS = {'network_count': 0, 'network_sha256': None}   # what data sets made before network draws mean
+
+
 def _check_resumable(folder, old, metadata):
-    for key in ('seed', 'count', 'chunk', 'width', 'height'):
-        if old.get(key) != metadata[key]:
+    for key in ('seed', 'count', 'chunk', 'width', 'height', 'network_count', 'network_sha256'):
+        if old.get(key, RESUME_DEFAULTS.get(key)) != metadata[key]:
             raise ValueError(f'{folder} holds a data set with {key}={old.get(key)}, asked for {metadata[key]}; '
                              'use another folder or the same settings to resume')
     if not _chunk_files(folder):
@@ -138,21 +171,29 @@ def _versions():
 
 
 def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, progress=True, chunk=CHUNK,
-             address=None):
-    """Fill `folder` up to `count` samples; returns a summary dict (counts, failures).  The chunks are made
+             address=None, network_count=0, network=None):
+    """Fill `folder` up to `count` sampler draws and `network_count` draws of the network at `network` (default
+    the shipped one); returns a summary dict (counts, failures).  The chunks are made
     on Ray (face_controller.ray_engine): an embedded local Ray with `workers` workers (default: every core),
     or the cluster at `address` (HOST:PORT or 'auto'; default workers: its CPUs)."""
     from tqdm import tqdm
     from face_controller.expressions import EXPRESSIONS
+    import hashlib
+    from face_controller.network import default_weights_path
     folder = Path(folder)
+    network = Path(network or default_weights_path())
+    if network_count and not network.is_file():
+        raise FileNotFoundError(f'{network}: no such network weight file (--network)')
     (folder / 'chunks').mkdir(parents=True, exist_ok=True)
     meta_path = folder / 'metadata.json'
     metadata = {'seed': seed, 'count': count, 'chunk': chunk, 'width': width, 'height': height,
-                'expression_block': chunk, 'format': 'neuroface-dataset-1', 'config_sha256': _config_digests()}
+                'expression_block': chunk, 'format': 'neuroface-dataset-1', 'config_sha256': _config_digests(),
+                'network_count': network_count,
+                'network_sha256': hashlib.sha256(network.read_bytes()).hexdigest() if network_count else None}
     if meta_path.is_file():
         _check_resumable(folder, json.loads(meta_path.read_text()), metadata)
-    chunks = range(int(np.ceil(count / chunk)))
-    todo = [c for c in chunks if not _chunk_path(folder, c).is_file()]
+    todo = [(c, a, b) for c, (a, b) in enumerate(_chunk_bounds(count, network_count, chunk))
+            if not _chunk_path(folder, c).is_file()]
     from face_controller.face_pipeline import FacePipeline
     probe = FacePipeline.describe()
     from neuroface.paths import load_config
@@ -160,8 +201,9 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
                      'label_mapping': load_config('face_controller/generation.yaml')['label_mapping'],
                      'versions': _versions(), 'expressions': list(EXPRESSIONS)})
     meta_path.write_text(json.dumps(metadata, indent=1))
-    jobs = [(str(folder), c, chunk, seed, count) for c in todo]
-    bar = tqdm(total=count, initial=count - sum(min(chunk, count - c * chunk) for c in todo), unit='sample',
+    jobs = [(str(folder), c, a, b, seed, count, chunk, str(network)) for c, a, b in todo]
+    total = count + network_count
+    bar = tqdm(total=total, initial=total - sum(b - a for _, a, b in todo), unit='sample',
                disable=not progress, desc='generate')
     used, lost = 0, 0
     if jobs:  # one bar across every worker of every node, moved as the driver writes each chunk

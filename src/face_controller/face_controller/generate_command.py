@@ -6,6 +6,11 @@ chunks are made on Ray: an embedded local Ray (every core) or an existing cluste
 def add_arguments(parser):
     parser.add_argument('output', nargs='?', default='out/dataset', help='data set folder (default: out/dataset)')
     parser.add_argument('--count', type=int, default=6000, help='number of samples (default 6000)')
+    parser.add_argument('--network-count', type=int, default=0,
+                        help='this many more samples drawn from a network: its activations for random AU inputs '
+                             '(denser muscle mixes, as a transfer makes them; default 0)')
+    parser.add_argument('--network', default=None, metavar='WEIGHTS',
+                        help='the network of --network-count (default: the shipped one)')
     parser.add_argument('--seed', type=int, default=0)
     parser.add_argument('--workers', type=int, default=None,
                         help="worker processes (default: every core, or with --address every CPU of the cluster)")
@@ -24,8 +29,11 @@ def run(args):
     size = args.size or int(load_config('face_controller/generation.yaml')['render_size'])
     if args.count < 1:
         raise ValueError(f'--count must be >= 1, got {args.count}')
+    if args.network_count < 0:
+        raise ValueError(f'--network-count must be >= 0, got {args.network_count}')
     if args.workers is not None and args.workers < 1:
         raise ValueError(f'--workers must be >= 1, got {args.workers}')
     summary = generate(args.output, args.count, args.seed, args.workers, size, size,
-                       progress=sys.stderr.isatty(), address=args.address)
+                       progress=sys.stderr.isatty(), address=args.address,
+                       network_count=args.network_count, network=args.network)
     print(json.dumps(summary))

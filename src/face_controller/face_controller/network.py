@@ -17,6 +17,18 @@ from face_perception.normalization import apply_range
 AUXILIARY = 'auxiliary'
 
 
+def random_network_input(au_count, rng):
+    """A random network input: each AU present with a probability drawn from [.2, .8], at a level uniform
+    on the network's normalized 0-5 scale."""
+    return rng.uniform(0.0, 5.0, au_count) * (rng.random(au_count) < rng.uniform(0.2, 0.8))
+
+
+def network_draw(network, rng):
+    """The network's activations for a random input (`random_network_input`): muscle mixes as the live
+    graph makes them, denser than the expression sampler's."""
+    return network.activations(random_network_input(len(network.au_names), rng))
+
+
 class ExpressionNetwork:
     def __init__(self, layers, au_low, au_high, output_names, au_names, metadata=None, more_members=()):
         self.members = [[(np.asarray(w, np.float64), np.asarray(b, np.float64)) for w, b in member]

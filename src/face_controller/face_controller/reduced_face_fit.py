@@ -22,19 +22,14 @@ from pathlib import Path
 
 import numpy as np
 
+from face_controller.network import network_draw
+
 CHUNK = 50
 _model = None
 
 
 def _chunk_path(folder, chunk):
     return Path(folder) / f'chunk_{chunk:05d}.npz'
-
-
-def network_draw(network, rng):
-    """The network's activations for a random AU vector: each AU present with a probability drawn from
-    [.2, .8], at a level uniform on the network's normalized 0-5 scale."""
-    aus = rng.uniform(0.0, 5.0, len(network.au_names)) * (rng.random(len(network.au_names)) < rng.uniform(0.2, 0.8))
-    return network.activations(aus)
 
 
 def _draw(i, seed, count, sampler, network):
