@@ -226,10 +226,13 @@ def test_eyes_show_iris_and_pupil(model):
     for iris_centre, eye_corners in ((468, (33, 133)), (473, (263, 362))):
         x, y = np.round(result.landmarks[iris_centre]).astype(int)
         iris = image[y - 1:y + 2, x - 1:x + 2].reshape(-1, 3).mean(axis=0)
-        # sclera: between the iris and the inner corner, a third of the way from the corner
-        cx, cy = (np.array(result.landmarks[eye_corners[1]]) * 2 + result.landmarks[iris_centre]) / 3
+        # sclera: the brightest pixel of the middle of the way from the inner corner to the iris (the lid
+        # margin's dark line runs along the corner, so no one fixed point of that way is sure to be eyeball)
+        corner, centre = np.array(result.landmarks[eye_corners[1]]), np.array(result.landmarks[iris_centre])
+        line = [np.round(corner + t * (centre - corner)).astype(int) for t in np.linspace(0.3, 0.7, 9)]
+        sclera = max(image[y, x].mean() for x, y in line)
         assert iris.max() < 120, iris
-        assert iris.mean() < image[int(round(cy)), int(round(cx))].mean() - 60
+        assert iris.mean() < sclera - 60, (iris.mean(), sclera)
 
 
 def test_skin_stays_out_of_the_eyeball(model):

@@ -33,6 +33,10 @@ texture:
   lips: [170, 75, 80]
   brows: [75, 55, 45]
   lash: [40, 28, 25]
+  lash_thickness: 0.01       # the lid margins' line, a fraction of the texture's size (5 px of 512). At .004 (2 px,
+                             # sessions 1-20) the eyes looked wide open at rest: OpenFace read the neutral render's AU05
+                             # as 1.85 (1.48 at .01), and the WolfgangLanger transfer .569 / .488 median / mean r
+                             # against .606 / .504 (docs/face.md, session 21)
 eyes:
   sclera: [235, 232, 225]
   iris: [85, 60, 40]

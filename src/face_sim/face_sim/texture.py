@@ -40,9 +40,7 @@ def paint_skin_texture(uv, config):
         paint(brow, config['brows'], size / 300, 0.85)
     paint(OUTER_LIPS, config['lips'], size / 400, 0.9)
     for eye in (LEFT_EYE, RIGHT_EYE):
-        paint(eye, config['lash'], size / 500, 0.9, thickness=max(2, size // 200))
-    for nostril in ((98, 97, 2, 326, 327), ):
-        pass
+        paint(eye, config['lash'], size / 500, 0.9, thickness=max(2, round(size * float(config['lash_thickness']))))
     for a, b in ((79, 238), (309, 458)):   # nostrils
         centre = (px(a) + px(b)) // 2
         cv2.ellipse(layer, tuple(int(c) for c in centre), (size // 90, size // 160), 0, 0, 360, 1.0, -1)
