@@ -129,10 +129,10 @@ def test_generation_adds_network_draws_in_chunks_of_their_own(tmp_path, ray_loop
     assert data['index'].tolist() == list(range(6))
     assert 'network' not in data['label'][:3].tolist() and data['label'][3:].tolist() == ['network'] * 3
     network = ExpressionNetwork.load(default_weights_path())
-    out = network.forward(random_network_input(len(network.au_names), np.random.default_rng([5, 4, 1])))
-    keep = [k for k, n in enumerate(network.output_names) if n != AUXILIARY]
-    np.testing.assert_allclose(data['activations'][4], np.clip(out[keep], 0, 1))
-    assert data['intensity'][4] == pytest.approx(np.clip(out[network.output_names.index(AUXILIARY)], 0, 1))
+    inputs = random_network_input(len(network.au_names), np.random.default_rng([5, 4, 1]))
+    np.testing.assert_allclose(data['activations'][4], network.activations(inputs))
+    auxiliary = network.forward(inputs)[network.output_names.index(AUXILIARY)]
+    assert data['intensity'][4] == pytest.approx(np.clip(auxiliary, 0, 1))
     # the network's mixes are denser than the sampler's
     assert (data['activations'][3:] > 0.1).sum(axis=1).mean() > (data['activations'][:3] > 0.1).sum(axis=1).mean()
     (folder / 'chunks' / 'chunk_00003.npz').unlink()             # a network chunk lost: redone alike

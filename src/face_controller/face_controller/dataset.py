@@ -111,9 +111,9 @@ def _network_draws(path, actuator_names, seed, start, stop):
                          f'outputs, the face has {len(actuator_names)})')
     drawn = {}
     for i in range(start, stop):
-        out = network.forward(random_network_input(len(network.au_names), np.random.default_rng([seed, i, 1])))
-        activation = np.clip([out[k] for k, n in enumerate(network.output_names) if n != AUXILIARY], 0.0, 1.0)
-        drawn[i] = (activation, float(np.clip(out[network.output_names.index(AUXILIARY)], 0.0, 1.0)), 'network')
+        inputs = random_network_input(len(network.au_names), np.random.default_rng([seed, i, 1]))
+        intensity = float(np.clip(network.forward(inputs)[network.output_names.index(AUXILIARY)], 0.0, 1.0))
+        drawn[i] = (network.activations(inputs), intensity, 'network')
     return drawn
 
 
