@@ -117,7 +117,7 @@ def _network_draws(path, actuator_names, seed, start, stop):
     return drawn
 
 
-def _chunk_bounds(count, network_count, chunk):
+def chunk_bounds(count, network_count, chunk):
     """(start, stop) of every chunk: the sampler's samples, then the network's; no chunk holds both."""
     total = count + network_count
     return ([(a, min(a + chunk, count)) for a in range(0, count, chunk)]
@@ -178,21 +178,18 @@ def generate(folder, count=6000, seed=0, workers=None, width=256, height=256, pr
     or the cluster at `address` (HOST:PORT or 'auto'; default workers: its CPUs)."""
     from tqdm import tqdm
     from face_controller.expressions import EXPRESSIONS
-    import hashlib
-    from face_controller.network import default_weights_path
+    from face_controller.network import default_weights_path, weights_sha256
     folder = Path(folder)
     network = Path(network or default_weights_path())
-    if network_count and not network.is_file():
-        raise FileNotFoundError(f'{network}: no such network weight file (--network)')
     (folder / 'chunks').mkdir(parents=True, exist_ok=True)
     meta_path = folder / 'metadata.json'
     metadata = {'seed': seed, 'count': count, 'chunk': chunk, 'width': width, 'height': height,
                 'expression_block': chunk, 'format': 'neuroface-dataset-1', 'config_sha256': _config_digests(),
                 'network_count': network_count,
-                'network_sha256': hashlib.sha256(network.read_bytes()).hexdigest() if network_count else None}
+                'network_sha256': weights_sha256(network) if network_count else None}
     if meta_path.is_file():
         _check_resumable(folder, json.loads(meta_path.read_text()), metadata)
-    todo = [(c, a, b) for c, (a, b) in enumerate(_chunk_bounds(count, network_count, chunk))
+    todo = [(c, a, b) for c, (a, b) in enumerate(chunk_bounds(count, network_count, chunk))
             if not _chunk_path(folder, c).is_file()]
     from face_controller.face_pipeline import FacePipeline
     probe = FacePipeline.describe()

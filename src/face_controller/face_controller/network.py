@@ -17,6 +17,15 @@ from face_perception.normalization import apply_range
 AUXILIARY = 'auxiliary'
 
 
+def weights_sha256(path):
+    """sha256 of a weight file, which must exist (what a data set drawn from a network records)."""
+    import hashlib
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f'{path}: no such network weight file (--network)')
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
 def random_network_input(au_count, rng):
     """A random network input: each AU present with a probability drawn from [.2, .8], at a level uniform
     on the network's normalized 0-5 scale."""

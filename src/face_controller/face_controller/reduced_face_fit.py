@@ -66,18 +66,16 @@ def _settle_chunk(job):
 def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True, network_count=4000, network=None):
     """Settle `count` sampler draws and `network_count` network draws (indices from `count` on) into
     chunk files in `folder`; `network`: the weight file (default the shipped one)."""
-    import hashlib
     from tqdm import tqdm
-    from face_controller.network import default_weights_path
+    from face_controller.dataset import chunk_bounds
+    from face_controller.network import default_weights_path, weights_sha256
     from face_sim.reduced_face import face_config_digests
     folder = Path(folder)
     network = Path(network or default_weights_path())
-    if network_count and not network.is_file():
-        raise FileNotFoundError(f'{network}: no such network weight file (--network)')
     folder.mkdir(parents=True, exist_ok=True)
     meta = {'count': count, 'seed': seed, 'iterations': iterations, 'chunk': CHUNK,
             'config_sha256': face_config_digests(), 'network_count': network_count,
-            'network_sha256': hashlib.sha256(network.read_bytes()).hexdigest() if network_count else None}
+            'network_sha256': weights_sha256(network) if network_count else None}
     total = count + network_count
     meta_path = folder / 'metadata.json'
     if meta_path.is_file():
@@ -86,10 +84,8 @@ def sample(folder, count=4000, seed=0, iterations=60, workers=2, progress=True, 
             raise ValueError(f'{folder} holds samples made with other settings or another face '
                              f'({old}); use another folder')
     meta_path.write_text(json.dumps(meta, indent=1))
-    # a chunk holds sampler draws or network draws, never both
-    bounds = [(a, min(a + CHUNK, count)) for a in range(0, count, CHUNK)]
-    bounds += [(a, min(a + CHUNK, total)) for a in range(count, total, CHUNK)]
-    todo = [(c, a, b) for c, (a, b) in enumerate(bounds) if not _chunk_path(folder, c).is_file()]
+    todo = [(c, a, b) for c, (a, b) in enumerate(chunk_bounds(count, network_count, CHUNK))
+            if not _chunk_path(folder, c).is_file()]
     bar = tqdm(total=total, initial=total - sum(b - a for _, a, b in todo), unit='face',
                desc='settle', disable=not progress)
     jobs = [(str(folder), c, a, b, seed, count, iterations, str(network)) for c, a, b in todo]
