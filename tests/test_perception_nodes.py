@@ -15,7 +15,10 @@ pytestmark = pytest.mark.ros
 def test_video_source_publishes_frames(node_processes, ros_node, asset):
     received = []
     ros_node.create_subscription(Image, 'camera/image_raw', received.append, qos_profile_sensor_data)
-    process = node_processes.start('video_source', params={'source': asset('single_face.mp4'), 'fps': 30.0})
+    # looped: the stream is best-effort and volatile, so frames sent before discovery matches us are gone for good
+    # (72 frames are 2.4 s; discovery on a loaded machine took longer once)
+    process = node_processes.start('video_source', params={'source': asset('single_face.mp4'), 'fps': 30.0,
+                                                            'loop': True})
     assert ros_node.spin_until(lambda: len(received) >= 10, timeout=30), node_processes.log(process)
     first = image_to_rgb(received[0])
     assert first.shape == (360, 640, 3) and first.dtype == np.uint8 and first.std() > 10
