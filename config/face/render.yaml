@@ -49,3 +49,6 @@ mouth:
   cavity_semi_axes_cm: [3.0, 2.6, 2.2]
   cavity_offset_cm: [0.0, -0.6, -4.2]
   teeth: [235, 230, 210]
+  teeth_depth_cm: 0.35       # the front of the dental arch behind the lips' seam (landmarks 13 and 14 at rest)
+  upper_teeth_cm: [0.55, -0.05]  # top and bottom edge of the upper teeth, above (+) the seam
+  lower_teeth_cm: [-0.05, -0.6]  # the lower teeth's, on the jaw

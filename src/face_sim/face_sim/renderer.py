@@ -307,9 +307,11 @@ class FaceRenderer:
             mesh.visual.vertex_colors = teeth_color
             return pyrender.Mesh.from_trimesh(mesh, smooth=False)
 
-        z_teeth = centre[2] - 0.35
-        scene.add_node(pyrender.Node(mesh=teeth_arc(centre[1] + 0.55, centre[1] - 0.05, z_teeth)), parent_node=self.head)
-        self.lower_teeth = pyrender.Node(mesh=teeth_arc(centre[1] - 0.05, centre[1] - 0.6, z_teeth - 0.05))
+        mcfg = cfg['mouth']
+        z_teeth = centre[2] - mcfg['teeth_depth_cm']
+        upper, lower = centre[1] + np.asarray(mcfg['upper_teeth_cm'], float), centre[1] + np.asarray(mcfg['lower_teeth_cm'], float)
+        scene.add_node(pyrender.Node(mesh=teeth_arc(upper[0], upper[1], z_teeth)), parent_node=self.head)
+        self.lower_teeth = pyrender.Node(mesh=teeth_arc(lower[0], lower[1], z_teeth - 0.05))
         scene.add_node(self.lower_teeth, parent_node=self.head)
         # the cranium, hair, ears, neck, shirt and wall around the face (config/face/head.yaml)
         self.head_scene = None
