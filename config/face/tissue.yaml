@@ -68,6 +68,17 @@ solver:
   # .02-.12); round end converges (sadness .000, fear .007 cm; 0 inverted elements). Not switched yet:
   # every still, the render readings, the data set and the network would have to be re-made with it.
   settle_project_every_iteration: true
+  # How a settle meets the constraints. projected: the projections after each solve above (skull, eyeballs,
+  # lid lines; anti-inversion). constrained: the skull, eyeball and lid-line constraints as terms of the global
+  # step (face_sim/constraints.py ConstraintTerms), no Chebyshev acceleration and no anti-inversion inside the
+  # loop (the shown surface still gets its pass). Measured (docs/face.md, session 22), 30 random draws to a
+  # .1 mm round: projected 24 at the 2,000-iteration cap, constrained 0 (median 390 iterations), 0 inverted
+  # elements in either. Not the default yet: every still, the render readings, the data sets and the reduced
+  # face would change with it (the settled face moves by a median .5-2 mm on the six presets).
+  settle_solver: projected
+  constrained_settle:
+    constraint_weight: 20.0    # per constrained node, in the matrix and toward its projection (50: slower)
+    chebyshev_rho: 0.0         # the acceleration kept the constrained settle from converging (.5: 1 of 30 at the cap)
   chebyshev_rho: 0.9           # spectral-radius estimate for the Chebyshev acceleration (settle: rounds of 20)
   chebyshev_rho_step: 0.5      # the same for the 4 iterations of a video frame: 0.9 there restarts a strong
                                # over-relaxation every frame, and strong activations jittered up to 0.3 cm a frame

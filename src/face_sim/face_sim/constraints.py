@@ -38,3 +38,50 @@ def enforce_constraints(x, skull, skull_normal, min_gap, has_skull, eye_centre, 
                     x[v, 0] = eye_centre[e, 0] + dx * s
                     x[v, 1] = eye_centre[e, 1] + dy * s
                     x[v, 2] = eye_centre[e, 2] + dz * s
+
+
+class ConstraintTerms:
+    """The constraints of `enforce_constraints` as projective-dynamics terms of the global step (Bouaziz et
+    al. 2014), for settles (`solver.settle_solver: constrained`): each constrained node is pulled, with
+    `weight`, toward its projection onto the allowed set (the skull's half-space at its minimum gap, the
+    outside of its eyeball, its side of the lid line), and the same weight sits on the diagonal of the
+    system matrix.  Where a node is inside the allowed set its projection is itself, so the term only
+    slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
+    without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
+
+    def __init__(self, model, weight):
+        n = model.n_surface
+        by_layer = lambda mask: np.concatenate([layer * n + np.nonzero(mask)[0] for layer in range(3)])
+        self.weight = float(weight)
+        self.skull_rows = by_layer(model.has_skull)
+        self.eye_rows = by_layer(model.sphere_eye >= 0)
+        self.lid_rows = by_layer(model.eye_node >= 0)
+        self._skull_node, self._eye_node, self._lid_node = self.skull_rows % n, self.eye_rows % n, self.lid_rows % n
+        self._gap = np.asarray(model.min_gap_now, float)[self.skull_rows // n]
+        self._eye_radius = model.eye_constraint_radius[self.eye_rows // n, self._eye_node]
+        self._eye_centre = model.eye_centres[model.sphere_eye[self._eye_node]]
+        self._lid_side = model.lid_side[self._lid_node]
+        self._lid_line = model.eye_line[model.eye_node[self._lid_node]]
+        self.diagonal = np.zeros(model.n_free)
+        for rows in (self.skull_rows, self.eye_rows, self.lid_rows):
+            np.add.at(self.diagonal, rows, self.weight)
+
+    def add_rhs(self, x, skull, skull_normal, rhs):
+        """rhs += weight x each constrained node's projection (x: the free nodes, skull and skull_normal now)."""
+        node, normal = self._skull_node, skull_normal[self._skull_node]
+        target = x[self.skull_rows]
+        height = np.einsum('ij,ij->i', target - skull[node], normal)
+        target += np.maximum(self._gap - height, 0.0)[:, None] * normal
+        rhs[self.skull_rows] += self.weight * target
+
+        target = x[self.eye_rows].copy()
+        offset = target - self._eye_centre
+        dist = np.linalg.norm(offset, axis=1)
+        inside = (dist < self._eye_radius) & (offset[:, 2] > -0.5 * self._eye_radius)
+        target[inside] = self._eye_centre[inside] + offset[inside] * (self._eye_radius[inside] / np.maximum(dist[inside], 1e-9))[:, None]
+        rhs[self.eye_rows] += self.weight * target
+
+        target = x[self.lid_rows].copy()
+        crossed = ((self._lid_side > 0) & (target[:, 1] < self._lid_line)) | ((self._lid_side < 0) & (target[:, 1] > self._lid_line))
+        target[crossed, 1] = self._lid_line[crossed]
+        rhs[self.lid_rows] += self.weight * target

@@ -10,7 +10,7 @@ import scipy.sparse as sp
 from cholespy import CholeskySolverD, MatrixType
 
 from .anti_inversion import anti_invert, node_limit_ratio, prism_fix
-from .constraints import enforce_constraints
+from .constraints import ConstraintTerms, enforce_constraints
 from .mesh import (LEFT_EYE, LOWER_INNER_LIP, MOUTH_CORNERS, N_LANDMARKS, RIGHT_EYE, UPPER_INNER_LIP, INNER_LIPS,
                    build_surface)
 from .muscles import ACTUATOR_NAMES, N_MUSCLES, MuscleSet, load_muscle_config
@@ -166,6 +166,11 @@ class FaceModel:
         if not self.shown_carry_band > 0.0:
             raise ValueError(f'face/tissue.yaml: anti_inversion.shown_carry_band must be > 0, got {self.shown_carry_band}')
         self._shown_offset = None
+        self._settle_solver = cfg['solver']['settle_solver']
+        if self._settle_solver not in ('projected', 'constrained'):
+            raise ValueError(f"face/tissue.yaml: solver.settle_solver must be 'projected' or 'constrained', "
+                             f'got {self._settle_solver!r}')
+        self._settle_terms = self._settle_system = None     # built at the first constrained settle
         self.x = self.rest.copy()
         self.shown = self.rest.copy()
         self.skull = self.rest_skull.copy()
@@ -422,9 +427,13 @@ class FaceModel:
         ref = (1 - wt) * self.rest_triangle_normals + wt * (self.rest_triangle_normals @ R.T)
         self.reference_normals = ref / np.linalg.norm(ref, axis=1, keepdims=True)
 
-    def _iterate(self, activation, iterations, rho=None, project_every=True):
+    def _iterate(self, activation, iterations, rho=None, project_every=True, constrained=False):
         """Local/global iterations with Chebyshev semi-iterative acceleration (Wang 2015); the schedule
-        restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration."""
+        restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration.
+
+        `constrained` (the constrained settle): the constraints are terms of the global step (ConstraintTerms,
+        solved with their own matrix) instead of projections after it, and no anti-inversion projection
+        runs inside the loop (the shown pass, `_show`, still does)."""
         n = self.n_surface
         x_all = self._x_all
         x_all[self.n_free:] = self.skull
@@ -443,17 +452,23 @@ class FaceModel:
             muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
                         m.nodes, m.weights, self.muscle_layer_share, n, rhs)
             volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
-            x_new = self.solver.solve(rhs)
-            if k >= 1:
+            if constrained:
+                self._settle_terms.add_rhs(self.x, self.skull, self.constraint_normal_now, rhs)
+                x_new = self._settle_system.solve(rhs)
+            else:
+                x_new = self.solver.solve(rhs)
+            if k >= 1 and rho > 0.0:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
             self._apply_blink(x_new, blink)
-            enforce_constraints(x_new, self.skull, self.constraint_normal_now, self.min_gap_now, self.has_skull, self.eye_centres,
-                       self.eye_constraint_radius, self.eye_node, self.lid_side, self.eye_line, self.sphere_eye, n)
-            # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
-            # only the frame's final iterate needs it (the next frame starts from it)
-            if project_every or k == iterations - 1:
-                self._project_inversions(x_new)
+            if not constrained:
+                enforce_constraints(x_new, self.skull, self.constraint_normal_now, self.min_gap_now, self.has_skull,
+                                    self.eye_centres, self.eye_constraint_radius, self.eye_node, self.lid_side,
+                                    self.eye_line, self.sphere_eye, n)
+                # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
+                # only the frame's final iterate needs it (the next frame starts from it)
+                if project_every or k == iterations - 1:
+                    self._project_inversions(x_new)
             self._apply_lip_contact(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
@@ -499,13 +514,20 @@ class FaceModel:
         tolerance = tolerance or s['settle_tolerance_cm']
         self._set_skull(activation)
         self.settle_iterations_used = 0
+        constrained = self._settle_solver == 'constrained'
+        if constrained and self._settle_terms is None:
+            self._settle_terms = ConstraintTerms(self, s['constrained_settle']['constraint_weight'])
+            self._settle_system = _CholeskySolve(self.matrix + sp.diags(self._settle_terms.diagonal, format='csc'))
         for _ in range(0, max_iterations, 20):
             self.settle_iterations_used += 20
             # a round's movement, not its last iterate's: projected every iteration, a few nodes alternate
             # by 1-4 mm between iterates (anger at 600 iterations: .4 cm) where the state a round apart
             # moves far less (.018 cm at 240)
             start = self.x.copy()
-            self._iterate(activation, 20, project_every=bool(s['settle_project_every_iteration']))
+            if constrained:
+                self._iterate(activation, 20, rho=float(s['constrained_settle']['chebyshev_rho']), constrained=True)
+            else:
+                self._iterate(activation, 20, project_every=bool(s['settle_project_every_iteration']))
             if np.abs(self.x - start).max() < tolerance:
                 break
         self._show()
