@@ -39,7 +39,8 @@ def main():
         model.step(a)
         solve.append(time.perf_counter() - t0)
     result = {'surface_nodes': model.n_surface, 'tissue_nodes': model.n_free, 'dof': 3 * model.n_free,
-              'springs': int(len(model.spring_i)), 'iterations_per_frame': model.iterations_per_frame,
+              'springs': int(len(model.spring_i)), 'step_solver': model.step_solver,
+              'iterations_per_frame': model.frame_iterations,
               'solve_ms_median': round(1e3 * float(np.median(solve)), 2),
               'solve_ms_p90': round(1e3 * float(np.percentile(solve, 90)), 2)}
     # the full head (config/face/head.yaml) and the face mask alone, timed in the same run

@@ -139,7 +139,7 @@ def test_constrained_settle_converges_where_the_projected_one_cycles():
     (a round moves .1 mm or more at 2,000 iterations) settles to a .1 mm round, with no inverted element,
     and its nodes sink no deeper below their skull planes than the projected settle's do (neither holds
     them at the mouth corners, where the lip contact and the anti-inversion pass move nodes after the
-    projection: .95 cm deep there in the projected state, .52 in the constrained)."""
+    projection: .99 cm deep there in the projected state, .97 in the constrained; 280 iterations)."""
     import copy
     from face_sim.tissue import load_tissue_config
     config = copy.deepcopy(load_tissue_config())

@@ -8,9 +8,10 @@ camera:
   distance_cm: 60.0          # face ~55-60% of the image height
   target: [0.0, -0.5, 0.0]
 portrait_camera:             # FaceRenderer.portrait(): avatar.mp4 and the transfer's side-by-side panel. The face
-  distance_cm: 61.0          # (forehead to chin, 17.7 cm, 4.4 cm in front of the head frame's origin) fills
-  yfov_deg: 24.0             # 17.7 / (2 x 56.6 x tan 12 deg) = 73 % of the height; the top of the hair is cut
-  target: [0.0, -0.6, 0.0]   # the face's middle (landmarks 10 and 152)
+  distance_cm: 59.0          # (forehead to chin, 17.7 cm, 4.4 cm in front of the head frame's origin) fills
+  yfov_deg: 24.0             # 17.7 / (2 x 54.6 x tan 12 deg) = 76 % of the height; the top of the hair is cut.
+  target: [0.0, -0.6, 0.0]   # the face's middle (landmarks 10 and 152). Our extractor's landmarks 10-152 on the
+                             # neutral portrait at 256 px: .690 of the height at 61 cm (sessions 17-21), .710 at 59
 lighting:                    # baked per vertex (Lambert) into the colours of pyrender's FLAT shader
   gain: 0.25                 # light intensity -> colour scale
   ambient: [0.35, 0.35, 0.35]

@@ -59,7 +59,7 @@ skull:
   lip_slide: 0.0               # 0: every node's plane along its rest normal; 1: the lips' planes face forward and
                                # they slide over the teeth (smiles then bare the teeth; not on yet: docs/face.md, session 16)
 solver:
-  iterations_per_frame: 4      # local/global iterations per video frame, warm-started
+  iterations_per_frame: 4      # local/global iterations per video frame, warm-started (step_solver projected)
   settle_iterations: 200       # for still images
   settle_tolerance_cm: 2.0e-4  # ... stop when a round of 20 moves no node more than this
   # Anti-inversion projection in a settle: after every iteration (true), or after each round's last
@@ -68,19 +68,26 @@ solver:
   # .02-.12); round end converges (sadness .000, fear .007 cm; 0 inverted elements). Not switched yet:
   # every still, the render readings, the data set and the network would have to be re-made with it.
   settle_project_every_iteration: true
-  # How a settle meets the constraints. projected: the projections after each solve above (skull, eyeballs,
-  # lid lines; anti-inversion). constrained: the skull, eyeball and lid-line constraints as terms of the global
-  # step (face_sim/constraints.py ConstraintTerms), no Chebyshev acceleration and no anti-inversion inside the
-  # loop (the shown surface still gets its pass). Measured (docs/face.md, session 22), 30 random draws to a
-  # .1 mm round: projected 24 at the 2,000-iteration cap, constrained 0 (median 390 iterations), 0 inverted
-  # elements in either. Not the default yet: every still, the render readings, the data sets and the reduced
-  # face would change with it (the settled face moves by a median .5-2 mm on the six presets).
+  # How a settle and a video frame meet the constraints. projected: the projections after each solve above
+  # (skull, eyeballs, lid lines; anti-inversion). constrained: the skull, eyeball and lid-line constraints as terms
+  # of the global step (face_sim/constraints.py ConstraintTerms), no Chebyshev acceleration and no anti-inversion
+  # inside the loop (the surface shown still gets its pass). Measured (docs/face.md, session 22): 30 random
+  # settles to a .1 mm round, projected 24 at the 2,000-iteration cap, constrained 0 (median 280 iterations),
+  # 0 inverted elements in either; the WolfgangLanger transfer by OpenFace, median / mean r .613 / .503 projected,
+  # .664 / .451 constrained (its laughs show teeth between thin lips where the projected frames pouted), our
+  # skill .775 / .810. Settles stay projected: every still, the render readings, the data sets and the reduced
+  # face would change with them (the settled face moves by a median .5-2 mm on the six presets), and OpenFace
+  # reads the converged stills worse (joy AU12 .75 against 1.17).
   settle_solver: projected
-  constrained_settle:
-    constraint_weight: 20.0    # per constrained node, in the matrix and toward its projection (50: slower)
+  step_solver: constrained     # video frames (FaceModel.step): the transfer, the simulator's tissue face
+  constrained:
+    constraint_weight: 5.0     # per constrained node, in the matrix and toward its projection (20: settles median
+                               # 390 iterations, transfer .616 / .435; 60: replay .474 / .355)
     chebyshev_rho: 0.0         # the acceleration kept the constrained settle from converging (.5: 1 of 30 at the cap)
+    iterations_per_frame: 4    # video frames, warm-started (replay of the transfer's activations by OpenFace: 4, 6
+                               # and 8 read .656, .648 and .653 median r; 13.8 against 27-30 ms a frame at 8)
   chebyshev_rho: 0.9           # spectral-radius estimate for the Chebyshev acceleration (settle: rounds of 20)
-  chebyshev_rho_step: 0.5      # the same for the 4 iterations of a video frame: 0.9 there restarts a strong
+  chebyshev_rho_step: 0.5      # the same for the 4 iterations of a projected video frame: 0.9 there restarts a strong
                                # over-relaxation every frame, and strong activations jittered up to 0.3 cm a frame
 eyes:
   radius: 1.15

@@ -1,6 +1,8 @@
 """The layered-skin face: epidermis, dermal-fatty and fascia node layers over a skull surface, uni-axial
 springs (A.5), muscle forces (A.6), volume preservation and skull non-penetration (Lee et al. 1995),
-a rigid jaw, and a quasi-static local/global solver with one factored matrix (Liu et al. 2013).
+a rigid jaw, and a quasi-static local/global solver with a factored matrix (Liu et al. 2013). The constraints
+(skull, eyeballs, lid lines) are projections after each solve (`projected`) or terms of the solve itself
+(`constrained`, with a second matrix); `solver.step_solver` and `settle_solver` choose (config/face/tissue.yaml).
 
 Units: cm, head frame (x to the subject's left, y up, z forward).  `FaceModel.step(a)` advances one
 video frame warm-started from the last; `FaceModel.settle(a)` iterates to equilibrium.
@@ -166,11 +168,11 @@ class FaceModel:
         if not self.shown_carry_band > 0.0:
             raise ValueError(f'face/tissue.yaml: anti_inversion.shown_carry_band must be > 0, got {self.shown_carry_band}')
         self._shown_offset = None
-        self._settle_solver = cfg['solver']['settle_solver']
-        if self._settle_solver not in ('projected', 'constrained'):
-            raise ValueError(f"face/tissue.yaml: solver.settle_solver must be 'projected' or 'constrained', "
-                             f'got {self._settle_solver!r}')
-        self._settle_terms = self._settle_system = None     # built at the first constrained settle
+        self._settle_solver, self._step_solver = cfg['solver']['settle_solver'], cfg['solver']['step_solver']
+        for key, value in (('settle_solver', self._settle_solver), ('step_solver', self._step_solver)):
+            if value not in ('projected', 'constrained'):
+                raise ValueError(f"face/tissue.yaml: solver.{key} must be 'projected' or 'constrained', got {value!r}")
+        self._terms = self._terms_system = None     # the constrained solver's, built at its first use
         self.x = self.rest.copy()
         self.shown = self.rest.copy()
         self.skull = self.rest_skull.copy()
@@ -453,8 +455,8 @@ class FaceModel:
                         m.nodes, m.weights, self.muscle_layer_share, n, rhs)
             volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
             if constrained:
-                self._settle_terms.add_rhs(self.x, self.skull, self.constraint_normal_now, rhs)
-                x_new = self._settle_system.solve(rhs)
+                self._terms.add_rhs(self.x, self.skull, self.constraint_normal_now, rhs)
+                x_new = self._terms_system.solve(rhs)
             else:
                 x_new = self.solver.solve(rhs)
             if k >= 1 and rho > 0.0:
@@ -498,8 +500,12 @@ class FaceModel:
         """One video frame: a few local/global iterations from the previous state.  Returns epidermis N x 3."""
         activation = self._check(activation)
         self._set_skull(activation)
-        self._iterate(activation, iterations or self.iterations_per_frame, rho=self.chebyshev_rho_step,
-                      project_every=False)
+        if self._step_solver == 'constrained':
+            self._iterate(activation, iterations or self.frame_iterations,
+                          rho=float(self._constrained_config()['chebyshev_rho']), constrained=True)
+        else:
+            self._iterate(activation, iterations or self.frame_iterations, rho=self.chebyshev_rho_step,
+                          project_every=False)
         self._show(carry=True)
         self.last_activation = activation
         return self.skin
@@ -515,9 +521,6 @@ class FaceModel:
         self._set_skull(activation)
         self.settle_iterations_used = 0
         constrained = self._settle_solver == 'constrained'
-        if constrained and self._settle_terms is None:
-            self._settle_terms = ConstraintTerms(self, s['constrained_settle']['constraint_weight'])
-            self._settle_system = _CholeskySolve(self.matrix + sp.diags(self._settle_terms.diagonal, format='csc'))
         for _ in range(0, max_iterations, 20):
             self.settle_iterations_used += 20
             # a round's movement, not its last iterate's: projected every iteration, a few nodes alternate
@@ -525,7 +528,7 @@ class FaceModel:
             # moves far less (.018 cm at 240)
             start = self.x.copy()
             if constrained:
-                self._iterate(activation, 20, rho=float(s['constrained_settle']['chebyshev_rho']), constrained=True)
+                self._iterate(activation, 20, rho=float(self._constrained_config()['chebyshev_rho']), constrained=True)
             else:
                 self._iterate(activation, 20, project_every=bool(s['settle_project_every_iteration']))
             if np.abs(self.x - start).max() < tolerance:
@@ -533,6 +536,24 @@ class FaceModel:
         self._show()
         self.last_activation = activation
         return self.skin
+
+    @property
+    def step_solver(self):
+        return self._step_solver
+
+    @property
+    def frame_iterations(self):
+        """Local/global iterations of one video frame (`step`) on its solver."""
+        s = self.config['solver']
+        return int(s['constrained']['iterations_per_frame'] if self._step_solver == 'constrained' else s['iterations_per_frame'])
+
+    def _constrained_config(self):
+        """The constrained solver's config (solver.constrained); its terms and matrix built at first use."""
+        c = self.config['solver']['constrained']
+        if self._terms is None:
+            self._terms = ConstraintTerms(self, c['constraint_weight'])
+            self._terms_system = _CholeskySolve(self.matrix + sp.diags(self._terms.diagonal, format='csc'))
+        return c
 
     def _show(self, carry=False):
         """The surface shown (rendered, read for landmarks) is the solver state after one more

@@ -68,7 +68,7 @@ class HeadSimulation:
         """Move the skin by `frames` frame slots' worth of solver iterations (a late frame that
         stands for skipped slots gets their iterations too, so the tissue relaxes at the same rate
         in simulation time however many frames are rendered)."""
-        iterations = (self.face_iterations or self.face.iterations_per_frame) * frames
+        iterations = (self.face_iterations or self.face.frame_iterations) * frames
         return self.face.step(self.face_activation if activation is None else activation, iterations=iterations)
 
     def head_rotation(self):
