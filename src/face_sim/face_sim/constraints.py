@@ -42,10 +42,10 @@ def enforce_constraints(x, skull, skull_normal, min_gap, has_skull, eye_centre, 
 
 class ConstraintTerms:
     """The constraints of `enforce_constraints` as projective-dynamics terms of the global step (Bouaziz et
-    al. 2014), for settles (`solver.settle_solver: constrained`): each constrained node is pulled, with
-    `weight`, toward its projection onto the allowed set (the skull's half-space at its minimum gap, the
-    outside of its eyeball, its side of the lid line), and the same weight sits on the diagonal of the
-    system matrix.  Where a node is inside the allowed set its projection is itself, so the term only
+    al. 2014), for the constrained solver (tissue.yaml `solver.step_solver` / `settle_solver`): each
+    constrained node is pulled, with `weight`, toward its projection onto the allowed set (the skull's
+    half-space at its minimum gap, the outside of its eyeball, its side of the lid line), and the same
+    weight sits on the diagonal of the system matrix.  Where a node is inside the allowed set its projection is itself, so the term only
     slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
     without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
 
@@ -78,10 +78,12 @@ class ConstraintTerms:
         offset = target - self._eye_centre
         dist = np.linalg.norm(offset, axis=1)
         inside = (dist < self._eye_radius) & (offset[:, 2] > -0.5 * self._eye_radius)
-        target[inside] = self._eye_centre[inside] + offset[inside] * (self._eye_radius[inside] / np.maximum(dist[inside], 1e-9))[:, None]
+        scale = self._eye_radius[inside] / np.maximum(dist[inside], 1e-9)
+        target[inside] = self._eye_centre[inside] + offset[inside] * scale[:, None]
         rhs[self.eye_rows] += self.weight * target
 
         target = x[self.lid_rows].copy()
-        crossed = ((self._lid_side > 0) & (target[:, 1] < self._lid_line)) | ((self._lid_side < 0) & (target[:, 1] > self._lid_line))
+        crossed = (((self._lid_side > 0) & (target[:, 1] < self._lid_line))
+                   | ((self._lid_side < 0) & (target[:, 1] > self._lid_line)))
         target[crossed, 1] = self._lid_line[crossed]
         rhs[self.lid_rows] += self.weight * target

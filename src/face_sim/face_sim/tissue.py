@@ -433,7 +433,7 @@ class FaceModel:
         """Local/global iterations with Chebyshev semi-iterative acceleration (Wang 2015); the schedule
         restarts at every call, so each frame starts as a plain warm-started Liu et al. iteration.
 
-        `constrained` (the constrained settle): the constraints are terms of the global step (ConstraintTerms,
+        `constrained` (the constrained solver): the constraints are terms of the global step (ConstraintTerms,
         solved with their own matrix) instead of projections after it, and no anti-inversion projection
         runs inside the loop (the shown pass, `_show`, still does)."""
         n = self.n_surface
@@ -545,7 +545,8 @@ class FaceModel:
     def frame_iterations(self):
         """Local/global iterations of one video frame (`step`) on its solver."""
         s = self.config['solver']
-        return int(s['constrained']['iterations_per_frame'] if self._step_solver == 'constrained' else s['iterations_per_frame'])
+        own = s['constrained'] if self._step_solver == 'constrained' else s
+        return int(own['iterations_per_frame'])
 
     def _constrained_config(self):
         """The constrained solver's config (solver.constrained); its terms and matrix built at first use."""
