@@ -60,8 +60,9 @@ skull:
                                # they slide over the teeth (smiles then bare the teeth; not on yet: docs/face.md, session 16)
 solver:
   iterations_per_frame: 4      # local/global iterations per video frame, warm-started (step_solver projected)
-  settle_iterations: 200       # for still images
-  settle_tolerance_cm: 2.0e-4  # ... stop when a round of 20 moves no node more than this
+  settle_iterations: 1000      # for still images, at most ...
+  settle_tolerance_cm: 1.0e-2  # ... stopping when a round of 20 moves no node more than this (.1 mm; settle_solver
+                               # constrained: 30 random draws median 280 iterations, none at the cap)
   # Anti-inversion projection in a settle: after every iteration (true), or after each round's last
   # (false, as video frames do). Measured at 600 iterations (session 10), the largest node move over a
   # round: every iteration never converges, a few nodes cycle (sadness .13-.44 cm, fear .31-.52, joy
@@ -75,10 +76,10 @@ solver:
   # settles to a .1 mm round, projected 24 at the 2,000-iteration cap, constrained 0 (median 280 iterations),
   # 0 inverted elements in either; the WolfgangLanger transfer by OpenFace, median / mean r .613 / .503 projected,
   # .664 / .451 constrained (its laughs show teeth between thin lips where the projected frames pouted), our
-  # skill .775 / .810. Settles stay projected: every still, the render readings, the data sets and the reduced
-  # face would change with them (the settled face moves by a median .5-2 mm on the six presets), and OpenFace
-  # reads the converged stills worse (joy AU12 .75 against 1.17).
-  settle_solver: projected
+  # skill .775 / .810. Settles constrained since session 23, with the zygomaticus major retuned on the converged face
+  # (muscles.yaml): OpenFace reads joy's AU12 1.77 over neutral (projected settle and the earlier force: 1.17),
+  # 16 of 21 signature AUs risen in both; every still, the data set, the network and the reduced face re-made on it.
+  settle_solver: constrained
   step_solver: constrained     # video frames (FaceModel.step): the transfer, the simulator's tissue face
   constrained:
     constraint_weight: 5.0     # per constrained node, in the matrix and toward its projection (20: settles median

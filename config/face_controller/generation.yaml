@@ -1,12 +1,13 @@
 # Training-data generation (`neuroface generate`).
 render_size: 256          # px, square renders fed to the extractor
-# Tissue iterations per sample (FaceModel.settle checks convergence every 20 iterations).
-# Samples of a chunk are solved in order of total activation, each warm-started from the previous
-# one. Measured against 200 iterations, one process: on 24 mixed samples 30 -> mean |dAU| 0.038
-# (max 0.56) at 0.28 s/sample, 60 -> 0.026 (max 0.41) at 0.42 s/sample; on 20 joy samples
-# 20 -> 0.030 (max 0.29) at 0.165 s/sample, 30 -> 0.022 (max 0.22) at 0.26 s/sample.
-# 20 keeps 6000 samples inside 10 minutes on two cores.
-settle_iterations: 20
+# Tissue iterations per sample, at most (FaceModel.settle stops sooner when a round of 20 moves no node more than
+# tissue.yaml's settle_tolerance_cm). Samples of a chunk are solved in order of total activation, each warm-started
+# from the previous one. On the constrained settle (session 23; no acceleration), 40 sampler draws against each
+# settled from rest to a .1 mm round (median 180 iterations), one process, render and extraction included:
+# 20 -> mean |dAU| .086 (max 1.33), surface .40 cm off (median of the largest node distance) at .080 s/sample;
+# 40 -> .063 (max .97), .29 cm, .144 s; 80 -> .039 (max .54), .17 cm, .219 s. (The projected settle with its
+# Chebyshev acceleration, session 12: 20 -> .030-.038 at .165 s/sample.)
+settle_iterations: 80
 # Which AU mapping labels the renders (face_perception.action_units.MAPPING_FILES), and reads them back in
 # transfer and the graph tests: 'people' (the thesis: the same reader as the source) or 'renders' (fitted
 # to OpenFace's reading of our renders). Measured on WolfgangLanger read by OpenFace on both halves
