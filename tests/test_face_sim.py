@@ -134,31 +134,32 @@ def test_settle_stops_at_its_tolerance_and_says_how_long_it_ran(model):
 
 
 def test_constrained_settle_converges_where_the_projected_one_cycles(model):
-    """solver.settle_solver constrained: the skull, eyeball and lid-line constraints as terms of the global
-    step.  A random draw (face_stability.py's, seed 1, draw 0) on which the projected settle cycles for ever
-    (a round moves .1 mm or more at 2,000 iterations) settles to a .1 mm round, with no inverted element,
-    and its nodes sink no deeper below their skull planes than the projected settle's do (neither holds
-    them at the mouth corners, where the lip contact and the anti-inversion pass move nodes after the
-    projection: .99 cm deep there in the projected state, .97 in the constrained; 280 iterations)."""
+    """The shipped settle (solver.settle_solver constrained: the skull, eyeball and lid-line constraints as
+    terms of the global step).  A random draw (face_stability.py's, seed 1, draw 0) on which the projected
+    settle cycles for ever (a round moves .1 mm or more at 2,000 iterations) settles to a .1 mm round, with
+    no inverted element, and its nodes sink no deeper below their skull planes than the projected settle's
+    do (neither holds them at the mouth corners, where the lip contact and the anti-inversion pass move
+    nodes after the projection)."""
     import copy
     from face_sim.tissue import FaceModel, load_tissue_config
     config = copy.deepcopy(load_tissue_config())
-    config['solver']['settle_solver'] = 'constrained'
-    constrained = FaceModel(tissue_config=config)
+    assert config['solver']['settle_solver'] == 'constrained'
+    config['solver']['settle_solver'] = 'projected'
+    projected = FaceModel(tissue_config=config)
     rng = np.random.default_rng(1)
     activation = rng.uniform(0, 1, len(ACTUATOR_NAMES)) * (rng.uniform(size=len(ACTUATOR_NAMES)) < 0.3)
-    constrained.settle(activation, max_iterations=2000, tolerance=0.01)
-    assert constrained.settle_iterations_used < 1000
-    assert constrained.inverted_elements() == 0
-    model.reset()                   # the shipped (projected) settle, from rest
+    model.reset()
     model.settle(activation, max_iterations=2000, tolerance=0.01)
-    assert model.settle_iterations_used == 2000
+    assert model.settle_iterations_used < 1000
+    assert model.inverted_elements() == 0
+    projected.settle(activation, max_iterations=2000, tolerance=0.01)
+    assert projected.settle_iterations_used == 2000
 
     def deepest(m):
         n = m.n_surface
         return min(np.einsum('ij,ij->i', m.x[k * n:(k + 1) * n] - m.skull, m.constraint_normal_now)[m.has_skull].min()
                    for k in range(3))
-    assert deepest(constrained) >= deepest(model)
+    assert deepest(model) >= deepest(projected)
     model.reset()
     config['solver']['settle_solver'] = 'exact'
     with pytest.raises(ValueError, match='solver.settle_solver'):

@@ -14,10 +14,12 @@
 # in any transferred smile (WolfgangLanger, both halves: AU10 r -.26, now .66).
 # Zygomaticus major 10 (session 17; was 6.5): the corner moves (-.89, +1.26) cm at 1 (was -.63, +.95), OpenFace reads
 # the joy preset's AU12 1.44 over neutral (1.08) and AU06 .87 (.51); at 14 the lips stretch sideways (AU20, AU25 rise).
-# Zygomaticus major 20 (session 23, with the settles converged on the constrained solver): OpenFace's joy AU12 over
-# neutral 10 / 15 / 20 / 25 / 30: .94 / 1.42 / 1.77 / 1.76 / 1.68 (benchmarks/face_reader.py); at 20 the mouth curves
-# up at the corners with nasolabial folds, at 30 it stretches into a grin. Other muscles' forces x1.4-2 moved OpenFace's
-# readings by less than its own noise (docs/face.md, session 23).
+# Zygomaticus major 15 (session 23, with the settles converged on the constrained solver): OpenFace's joy AU12 over
+# neutral at 10 / 15 / 20 / 25 / 30: .94 / 1.42 / 1.77 / 1.76 / 1.68 (benchmarks/face_reader.py); at 20 the mouth
+# curves up at the corners with nasolabial folds, at 30 it stretches into a grin. 15, not 20: the shipped network was
+# trained on the face of force 10, and on WolfgangLanger (OpenFace, median / mean r) 20 read .531 / .468 and our skill
+# .759, 15 .599 / .462 and .793 (main .664 / .451, .810). Other muscles' forces x1.4-2 moved OpenFace's readings by
+# less than its own noise (docs/face.md, session 23).
 # The activation vector is these muscles in file order, each pair as _L then _R, then jaw_rotation,
 # jaw_slide, jaw_twist.
 muscles:
@@ -46,7 +48,7 @@ muscles:
   - {name: zygomaticus_minor, type: linear, aus: [AU10, AU11], attachment: {landmark: 117, offset: [0.0, -0.3, 0.0], depth: 0.6},
      insertion: {landmark: 40, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.25, force: 5.4}
   - {name: zygomaticus_major, type: linear, aus: [AU12, AU06], attachment: {landmark: 227, offset: [0.6, 0.0, 0.8], depth: 0.6},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 20.0}
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 15.0}
   - {name: levator_anguli_oris, type: linear, aus: [AU12, AU13], attachment: {landmark: 203, offset: [0.0, 0.4, 0.0], depth: 0.6},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.2, force: 1.8}
   - {name: buccinator, type: linear, aus: [AU14], attachment: {landmark: 177, offset: [0.8, -1.6, 1.0], depth: 0.8},

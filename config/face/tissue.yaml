@@ -77,8 +77,8 @@ solver:
   # 0 inverted elements in either; the WolfgangLanger transfer by OpenFace, median / mean r .613 / .503 projected,
   # .664 / .451 constrained (its laughs show teeth between thin lips where the projected frames pouted), our
   # skill .775 / .810. Settles constrained since session 23, with the zygomaticus major retuned on the converged face
-  # (muscles.yaml): OpenFace reads joy's AU12 1.77 over neutral (projected settle and the earlier force: 1.17),
-  # 16 of 21 signature AUs risen in both; every still, the data set, the network and the reduced face re-made on it.
+  # (muscles.yaml): OpenFace reads joy's AU12 1.42 over neutral (projected settle and the earlier force: 1.17),
+  # 16 of 21 signature AUs risen in both; the reduced face refitted to it (docs/face.md, session 23).
   settle_solver: constrained
   step_solver: constrained     # video frames (FaceModel.step): the transfer, the simulator's tissue face
   constrained:
