@@ -62,12 +62,12 @@ solver:
   iterations_per_frame: 4      # local/global iterations per video frame, warm-started (step_solver projected)
   settle_iterations: 1000      # for still images, at most ...
   settle_tolerance_cm: 1.0e-2  # ... stopping when a round of 20 moves no node more than this (.1 mm; settle_solver
-                               # constrained: 30 random draws median 280 iterations, none at the cap)
+                               # constrained, 100 random draws: median 280 iterations, 3 still moving at 2,000)
   # Anti-inversion projection in a settle: after every iteration (true), or after each round's last
   # (false, as video frames do). Measured at 600 iterations (session 10), the largest node move over a
   # round: every iteration never converges, a few nodes cycle (sadness .13-.44 cm, fear .31-.52, joy
-  # .02-.12); round end converges (sadness .000, fear .007 cm; 0 inverted elements). Not switched yet:
-  # every still, the render readings, the data set and the network would have to be re-made with it.
+  # .02-.12); round end converges (sadness .000, fear .007 cm; 0 inverted elements). Only for settle_solver
+  # projected (the constrained settle has no anti-inversion pass inside its loop).
   settle_project_every_iteration: true
   # How a settle and a video frame meet the constraints. projected: the projections after each solve above
   # (skull, eyeballs, lid lines; anti-inversion). constrained: the skull, eyeball and lid-line constraints as terms
@@ -78,7 +78,7 @@ solver:
   # .664 / .451 constrained (its laughs show teeth between thin lips where the projected frames pouted), our
   # skill .775 / .810. Settles constrained since session 23, with the zygomaticus major retuned on the converged face
   # (muscles.yaml): OpenFace reads joy's AU12 1.42 over neutral (projected settle and the earlier force: 1.17),
-  # 16 of 21 signature AUs risen in both; the reduced face refitted to it (docs/face.md, session 23).
+  # 15 of 21 signature AUs risen (16 before); the reduced face refitted to it (docs/face.md, session 23).
   settle_solver: constrained
   step_solver: constrained     # video frames (FaceModel.step): the transfer, the simulator's tissue face
   constrained:
