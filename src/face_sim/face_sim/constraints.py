@@ -45,8 +45,8 @@ class ConstraintTerms:
     al. 2014), for the constrained solver (tissue.yaml `solver.step_solver` / `settle_solver`): each
     constrained node is pulled, with `weight`, toward its projection onto the allowed set (the skull's
     half-space at its minimum gap, the outside of its eyeball, its side of the lid line), and the same
-    weight sits on the diagonal of the system matrix.  Where a node is inside the allowed set its projection is itself, so the term only
-    slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
+    weight sits on the diagonal of the system matrix.  Where a node is inside the allowed set its projection
+    is itself, so the term only slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
     without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
 
     def __init__(self, model, weight):

@@ -147,7 +147,6 @@ class FaceModel:
         self.layer_rest_area = np.stack(self.layer_rest_area)     # layers x triangles
         share = np.asarray(cfg['muscle_layer_share'], dtype=np.float64)
         self.muscle_layer_share = share / share.sum()
-        self.iterations_per_frame = int(cfg['solver']['iterations_per_frame'])
         self.chebyshev_rho = float(cfg['solver']['chebyshev_rho'])
         self.chebyshev_rho_step = float(cfg['solver']['chebyshev_rho_step'])
         self.min_gap_now = self.min_gap * 0.5
