@@ -4,9 +4,12 @@
 # disgust AU09+AU10+AU15, surprise AU01+AU02+AU05+AU26.
 # Sadness's corrugator .5 (was .7; session 23): on the converged settle our extractor read its AU01 rise at .002 with .7
 # (.30 at .5; frontalis medialis alone .77), while OpenFace reads AU01 2.37, AU04 2.04, AU15 1.51 at .5.
+# Fear's corrugator 1 and procerus .5 (were .8 and 1; session 24, with the brow lowerers and the frontalis medialis
+# stronger, config/face/muscles.yaml): our extractor's fear AU01 / AU04 rise .16 / .14 (.15 / .07 at .8 and 1);
+# OpenFace's 2.49 / 2.24.
 joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 0.5, orbicularis_oculi_orbitalis: 0.6, jaw_rotation: 0.15}
 sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.5, depressor_anguli_oris: 1.0, mentalis: 0.4}
 anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.8, procerus: 0.8, orbicularis_oculi_palpebralis: 1.0, orbicularis_oris_peripheralis: 1.0, levator_palpebrae_superioris: 0.4}
-fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 1.0, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 1.0, platysma: 0.8, jaw_rotation: 0.35}
+fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 1.0, levator_palpebrae_superioris: 1.0, risorius: 1.0, platysma: 0.8, jaw_rotation: 0.35}
 disgust:  {levator_labii_superioris: 1.0, zygomaticus_minor: 0.5, levator_labii_superioris_alaeque_nasi: 1.0, depressor_anguli_oris: 1.0}
 surprise: {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, levator_palpebrae_superioris: 1.0, jaw_rotation: 0.6, depressor_labii_inferioris: 0.3}

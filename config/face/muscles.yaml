@@ -5,10 +5,10 @@
 #              toward the attachment (A.6): eps = length ratio along the muscle, omega = distance from
 #              its axis, `width` = zone half-width, `reach` = fall-off beyond the insertion (x length).
 #   sphincter: centre = landmark(s) mean + offset, semi-axes (x, y) of the elliptic zone; nodes are pulled
-#              toward the centre, weighted by the component factors `pull` (x, y, z); `spare_lids`: no pull
-#              on the lid region (tissue.yaml eyes.lid_ellipse); `upper_weight`: the weight of the ring's
-#              part above the centre (the orbital orbicularis lifts the cheek in AU06; pulling the brow down
-#              as well, it shut the eye at .5).
+#              toward the centre, weighted by the component factors `pull` (x, y, z); `upper_weight`: the
+#              weight of the ring's part above the centre (the orbital orbicularis lifts the cheek in AU06;
+#              pulling the brow down as well, it shut the eye at .5).
+#   either:    `spare_lids`: no pull on the lid region (tissue.yaml eyes.lid_ellipse).
 # Upper-lip elevators (session 16): levator labii superioris 7.5 (was 2.4) and zygomaticus minor 5.4 (was 1.8). With
 # the jaw open the weaker pair hardly lifted the lip (levator labii .4 at jaw .5: +.05 cm), and OpenFace read no AU10
 # in any transferred smile (WolfgangLanger, both halves: AU10 r -.26, now .66).
@@ -20,19 +20,26 @@
 # trained on the face of force 10, and on WolfgangLanger (OpenFace, median / mean r) 20 read .531 / .468 and our skill
 # .759, 15 .599 / .462 and .793 (main .664 / .451, .810). Other muscles' forces x1.4-2 moved OpenFace's readings by
 # less than its own noise (docs/face.md, session 23).
+# Brow lowerers (session 24): the corrugator spares the lids (43 % of its pull fell on the lid region: the three
+# lowerers at 1 dragged the upper lid's margin 2.4 cm toward the nose, past the inner eye corner; sparing the lids at
+# force 9, .74 cm) and is 18 (was 9), the depressor supercilii and procerus 6 (were 3; the margin now slides 1.6 cm,
+# the inner brow drops 1.0 cm): OpenFace's corrugator AU04 over neutral 2.89 (2.67 before; sparing the lids at 9
+# alone: 1.96), anger AU04 2.33 (2.20), fear AU04 2.09 (1.85). The frontalis medialis 4 (was 2.4): with the stronger
+# lowerers our extractor read fear's inner-brow raise at .06-.15 (fear then takes corrugator 1, procerus .5,
+# config/face/expressions.yaml); alone it now raises OpenFace's AU01 1.32 (.86), ours 1.01 (.73).
 # The activation vector is these muscles in file order, each pair as _L then _R, then jaw_rotation,
 # jaw_slide, jaw_twist.
 muscles:
   - {name: frontalis_medialis, type: linear, aus: [AU01], attachment: {landmark: 109, offset: [0.3, 3.0, -1.5], depth: 0.6},
-     insertion: {landmark: 107, offset: [0.0, 0.0, 0.0]}, width: 1.3, reach: 0.15, force: 2.4}
+     insertion: {landmark: 107, offset: [0.0, 0.0, 0.0]}, width: 1.3, reach: 0.15, force: 4.0}
   - {name: frontalis_lateralis, type: linear, aus: [AU02], attachment: {landmark: 67, offset: [-0.6, 3.0, -1.8], depth: 0.6},
      insertion: {landmark: 105, offset: [-0.6, 0.0, -0.2]}, width: 1.4, reach: 0.15, force: 7.0}
   - {name: corrugator_supercilii, type: linear, aus: [AU04], attachment: {landmark: 168, offset: [-0.5, 0.6, -0.6], depth: 0.6},
-     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 9.0}
+     insertion: {landmark: 105, offset: [0.3, -0.3, 0.0]}, width: 1.5, reach: 0.25, force: 18.0, spare_lids: true}
   - {name: depressor_supercilii, type: linear, aus: [AU04], attachment: {landmark: 6, offset: [-0.7, -1.0, -0.5], depth: 0.5},
-     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 3.0}
+     insertion: {landmark: 107, offset: [0.1, -0.2, 0.0]}, width: 0.9, reach: 0.2, force: 6.0}
   - {name: procerus, type: linear, aus: [AU04, AU09], attachment: {landmark: 197, offset: [-0.35, 0.0, 0.0], depth: 0.5},
-     insertion: {landmark: 9, offset: [-0.45, -0.2, 0.0]}, width: 0.8, reach: 0.3, force: 3.0}
+     insertion: {landmark: 9, offset: [-0.45, -0.2, 0.0]}, width: 0.8, reach: 0.3, force: 6.0}
   - {name: levator_palpebrae_superioris, type: linear, aus: [AU05], attachment: {landmark: 159, offset: [0.0, 0.8, -3.0], depth: 0.0},
      insertion: {landmark: 159, offset: [0.0, 0.0, 0.0]}, width: 1.1, reach: 0.05, force: 1.2}
   - {name: orbicularis_oculi_orbitalis, type: sphincter, aus: [AU06], centre: {landmarks: [33, 133], offset: [0.0, 0.5, 0.0]},

@@ -124,8 +124,6 @@ class MuscleSet:
                     w = np.where(d < lo, np.sin(0.5 * np.pi * d / max(lo, 1e-6)) if lo > 0 else 1.0,
                                  np.where(d < hi, np.cos(0.5 * np.pi * (d - lo) / (hi - lo)), 0.0))
                     w = np.where(rest_fascia[:, 2] > centre[2] - 2.5, w, 0.0)   # front of the face only
-                    if spec.get('spare_lids', False):    # an orbital ring pulls the skin around the lids, not the lids
-                        w = w * (1.0 - lid_weight)
                     w = np.where(rest_fascia[:, 1] > centre[1], w * float(spec.get('upper_weight', 1.0)), w)
                     if abs(centre[0]) < 0.5:     # a midline sphincter: each side owns its half
                         s = 1.0 if side == 'L' else -1.0
@@ -135,6 +133,8 @@ class MuscleSet:
                     self.pull[k] = spec['pull']
                     self.scale[k] = float(spec.get('saturation_cm', ay))
                     self.insertion[k] = centre
+                if spec.get('spare_lids', False):    # a muscle of the brow or the orbital ring moves the skin
+                    w = w * (1.0 - lid_weight)        # around the lids, not the lids
                 self.force[k] = spec['force']
                 nz = np.nonzero(w > 1e-3)[0]
                 rows.append(np.full(len(nz), k))

@@ -252,23 +252,21 @@ class FaceModel:
         self.blink_gain = float(eyes['blink_gain'])
 
     def _blink_targets(self, activation):
-        """The upper-lid nodes' (all three layers) lid-closed positions for the pretarsal activation a, turned
-        by a * angle, and their blend min(1, gain * a): [(nodes, blend, targets)], empty when no lid closes.
-        The same for every iteration of a frame: made once per `_iterate`."""
+        """The upper-lid nodes' (all three layers) lid-closed angles about their eye's horizontal axis for the
+        pretarsal activation a, their rest angle turned down by a * angle, and the blend min(1, gain * a):
+        [(nodes, eye centres, blend, closed angles)], empty when no lid closes. The same for every iteration
+        of a frame: made once per `_iterate`."""
         a = activation[self.blink_muscles][self.blink_eye]
         if not np.any(a > 0):
             return []
         n = self.n_surface
-        phi = a * self.blink_angle
-        co, si = np.cos(phi), np.sin(phi)
-        blend = np.minimum(1.0, self.blink_gain * a)[:, None]
+        blend = np.minimum(1.0, self.blink_gain * a)
         c = self.eye_centres[self.blink_eye]
         targets = []
         for layer in range(3):
             v = layer * n + self.blink_nodes
             rel = self.rest[v] - c
-            target = np.column_stack([rel[:, 0], co * rel[:, 1] - si * rel[:, 2], si * rel[:, 1] + co * rel[:, 2]]) + c
-            targets.append((v, blend, target))
+            targets.append((v, c, blend, np.arctan2(rel[:, 1], rel[:, 2]) - a * self.blink_angle))
         return targets
 
     def _build_lip_contact(self, cfg):
@@ -302,9 +300,17 @@ class FaceModel:
 
     @staticmethod
     def _apply_blink(x, targets):
-        """Blend the upper-lid nodes toward their lid-closed positions (`_blink_targets`)."""
-        for v, blend, target in targets:
-            x[v] += blend * (target - x[v])
+        """Turn each upper-lid node down about its eye's axis toward its lid-closed angle (`_blink_targets`), at
+        its present distance from the axis, by the blend. One-sided: a node already lower (the lid pushed
+        down by a lowered brow, AU04 with AU07) stays where it is; the pretarsal orbicularis closes the lid, it
+        does not hold it open."""
+        for v, c, blend, closed in targets:
+            rel = x[v] - c
+            radius = np.hypot(rel[:, 1], rel[:, 2])
+            angle = np.arctan2(rel[:, 1], rel[:, 2])
+            angle += blend * np.minimum(closed - angle, 0.0)
+            x[v, 1] = c[:, 1] + radius * np.sin(angle)
+            x[v, 2] = c[:, 2] + radius * np.cos(angle)
 
     def _build_springs(self, k):
         n = self.n_surface
