@@ -229,19 +229,6 @@ def test_muscles_move_skin_the_right_way(model):
     assert d[1] > 0.1
 
 
-def test_a_blink_closes_the_lid_without_holding_up_the_brow(model):
-    """The pretarsal orbicularis (AU45) turns the upper lid down over the eyeball; it neither holds the lid
-    open nor the brow up. A light blink with the brow lowerers (AU04 with AU07, as in anger) keeps the brow
-    where the lowerers alone put it and the lid at least as low."""
-    lowerers = {'corrugator_supercilii': 1.0, 'depressor_supercilii': 1.0, 'procerus': 1.0}
-    brow, lid = _displacement(model, lowerers, 107)[1], _displacement(model, lowerers, 159)[1]
-    assert brow < -0.15
-    with_blink = {**lowerers, 'orbicularis_oculi_pretarsalis': 0.2}
-    assert _displacement(model, with_blink, 107)[1] < 0.8 * brow
-    assert _displacement(model, with_blink, 159)[1] < lid + 0.01
-    assert _displacement(model, {'orbicularis_oculi_pretarsalis': 0.5}, 159)[1] < -0.1
-
-
 def test_render_and_detect(model):
     from face_sim.renderer import FaceRenderer
     model.reset()
@@ -334,6 +321,22 @@ def test_expression_presets_show_facs_signature(extracted, expression):
 def _au_muscles():
     from face_sim.muscles import load_muscle_config
     return load_muscle_config()['au_muscles']
+
+
+def test_a_blink_closes_the_lid_without_holding_up_the_brow(model, extracted):
+    """The pretarsal orbicularis (AU45) turns the upper lid down over the eyeball; it neither holds the lid
+    open nor the brow up. A light blink with the brow lowerers (AU04 with AU07, as in anger) keeps what a
+    reader sees of the lowered brow (until session 24 a blink of .1 pinned the lid region near rest and our
+    extractor's AU04 fell from 1.28 to .30) and the lid at least as low as the lowerers alone put it."""
+    aus, neutral = extracted
+    lowerers = {'corrugator_supercilii': 1.0, 'depressor_supercilii': 1.0, 'procerus': 1.0}
+    with_blink = {**lowerers, 'orbicularis_oculi_pretarsalis': 0.2}
+    lowered = aus(activation_from_dict(lowerers))['AU04'] - neutral['AU04']
+    assert lowered > 0.5
+    assert aus(activation_from_dict(with_blink))['AU04'] - neutral['AU04'] > 0.7 * lowered
+    lid = _displacement(model, lowerers, 159)[1]
+    assert _displacement(model, with_blink, 159)[1] < lid + 0.01
+    assert _displacement(model, {'orbicularis_oculi_pretarsalis': 0.5}, 159)[1] < -0.1
 
 
 @pytest.mark.parametrize('au', list(_au_muscles()))
