@@ -139,7 +139,9 @@ class _LeanForwardPass:
         self.scene = scene
         self.flags = flags
         self.items = []
-        for node in scene.mesh_nodes:
+        # by name: pyrender keeps its nodes in a set (an order that changes from process to process), and where two
+        # surfaces meet at one depth the one drawn first shows, so the same face could render two ways
+        for node in sorted(scene.mesh_nodes, key=lambda node: node.name or ''):
             for primitive in node.mesh.primitives:
                 program = renderer._get_primitive_program(primitive, flags, ProgramFlags.USE_MATERIAL)
                 locations = {name: GL.glGetUniformLocation(program._program_id, name) for name in self.UNIFORMS}
@@ -279,10 +281,10 @@ class FaceRenderer:
         # uint8: trimesh reads float vertex colours as 0..1 and would clip every shade of 0..255 to white
         colors = np.clip(colors * shade, 0, 255).astype(np.uint8)
         eye_mesh = pyrender.Mesh.from_trimesh(trimesh.Trimesh(pts, faces, vertex_colors=np.c_[colors, np.full(len(colors), 255, np.uint8)], process=False), smooth=True)
-        for centre in model.eye_centres:
+        for centre, side in zip(model.eye_centres, ('right', 'left')):
             pose = np.eye(4)
             pose[:3, 3] = centre
-            scene.add_node(pyrender.Node(mesh=eye_mesh, matrix=pose), parent_node=self.head)
+            scene.add_node(pyrender.Node(name=f'eye_{side}', mesh=eye_mesh, matrix=pose), parent_node=self.head)
         # mouth: a dark cavity behind the lips, upper teeth on the skull, lower teeth on the jaw
         mouth = model.rest_skin[[13, 14, 78, 308]]
         centre = mouth[:2].mean(axis=0)
@@ -290,7 +292,8 @@ class FaceRenderer:
         cavity.apply_scale(cfg['mouth']['cavity_semi_axes_cm'])
         cavity.apply_translation(centre + np.asarray(cfg['mouth']['cavity_offset_cm'], float))
         cavity.visual.vertex_colors = np.r_[cfg['mouth']['cavity'], 255]
-        scene.add_node(pyrender.Node(mesh=pyrender.Mesh.from_trimesh(cavity, smooth=True)), parent_node=self.head)
+        scene.add_node(pyrender.Node(name='mouth_cavity', mesh=pyrender.Mesh.from_trimesh(cavity, smooth=True)),
+                       parent_node=self.head)
         teeth_color = np.r_[cfg['mouth']['teeth'], 255]
 
         def teeth_arc(y_top, y_bottom, z_front):
@@ -310,8 +313,9 @@ class FaceRenderer:
         mcfg = cfg['mouth']
         z_teeth = centre[2] - mcfg['teeth_depth_cm']
         upper, lower = centre[1] + np.asarray(mcfg['upper_teeth_cm'], float), centre[1] + np.asarray(mcfg['lower_teeth_cm'], float)
-        scene.add_node(pyrender.Node(mesh=teeth_arc(upper[0], upper[1], z_teeth)), parent_node=self.head)
-        self.lower_teeth = pyrender.Node(mesh=teeth_arc(lower[0], lower[1], z_teeth - 0.05))
+        scene.add_node(pyrender.Node(name='upper_teeth', mesh=teeth_arc(upper[0], upper[1], z_teeth)),
+                       parent_node=self.head)
+        self.lower_teeth = pyrender.Node(name='lower_teeth', mesh=teeth_arc(lower[0], lower[1], z_teeth - 0.05))
         scene.add_node(self.lower_teeth, parent_node=self.head)
         # the cranium, hair, ears, neck, shirt and wall around the face (config/face/head.yaml)
         self.head_scene = None
@@ -497,4 +501,6 @@ class FaceRenderer:
             from pyrender.constants import RenderFlags
             color, _ = renderer.render(self.scene, flags=self._flags)
             self._lean = _LeanForwardPass(inner, self.scene, self._flags | RenderFlags.OFFSCREEN) if self.lean else None
+            if self._lean is not None:    # drawn again in the lean pass's fixed order (see _LeanForwardPass)
+                color, _ = self._lean.draw(inner)
         return np.ascontiguousarray(color[..., :3])
