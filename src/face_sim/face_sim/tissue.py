@@ -250,6 +250,10 @@ class FaceModel:
         self.blink_eye = np.concatenate(eyes_of)
         self.blink_angle = np.concatenate(angles)
         self.blink_gain = float(eyes['blink_gain'])
+        # each layer's lid nodes: their rest angle about the eye's horizontal axis, where the closing turn starts
+        centres = self.eye_centres[self.blink_eye]
+        rel = [self.rest[layer * n + self.blink_nodes] - centres for layer in range(3)]
+        self.blink_rest_angle = np.stack([np.arctan2(r[:, 1], r[:, 2]) for r in rel])
 
     def _blink_targets(self, activation):
         """The upper-lid nodes' (all three layers) lid-closed angles about their eye's horizontal axis for the
@@ -262,12 +266,8 @@ class FaceModel:
         n = self.n_surface
         blend = np.minimum(1.0, self.blink_gain * a)
         c = self.eye_centres[self.blink_eye]
-        targets = []
-        for layer in range(3):
-            v = layer * n + self.blink_nodes
-            rel = self.rest[v] - c
-            targets.append((v, c, blend, np.arctan2(rel[:, 1], rel[:, 2]) - a * self.blink_angle))
-        return targets
+        return [(layer * n + self.blink_nodes, c, blend, self.blink_rest_angle[layer] - a * self.blink_angle)
+                for layer in range(3)]
 
     def _build_lip_contact(self, cfg):
         """Pairs of facing nodes on the upper and lower inner lip contours (the mouth's boundary, away from the
