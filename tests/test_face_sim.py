@@ -95,6 +95,27 @@ def test_no_inverted_elements(model):
         assert model.inverted_elements() == 0
 
 
+def test_the_rest_face_shortens_the_chin_and_leaves_the_face_above_the_lower_lip():
+    """config rest_face.chin_lift_cm: the chin's lowest point (landmark 152) rises by it, every node below the
+    lower lip (17) by its share of the depth under the lip, and nothing above the lip moves."""
+    from face_sim.mesh import load_canonical_mesh
+    from face_sim.rest_face import relax
+    from face_sim.tissue import load_tissue_config
+    cfg = load_tissue_config()['rest_face']
+    lift = float(cfg['chin_lift_cm'])
+    assert lift > 0
+    canonical = load_canonical_mesh()[0]
+    flat, lifted = relax(canonical, {**cfg, 'chin_lift_cm': 0.0}), relax(canonical, cfg)
+    rise = lifted[:, 1] - flat[:, 1]
+    assert rise[152] == pytest.approx(lift)
+    above = canonical[:, 1] >= canonical[17, 1]
+    assert np.array_equal(lifted[above], flat[above])
+    below = np.flatnonzero(~above)
+    order = below[np.argsort(-canonical[below, 1])]                  # from the lip down to the chin
+    assert np.all(np.diff(rise[order]) >= -1e-12) and np.all(rise[below] > 0)
+    assert np.array_equal(lifted[:, [0, 2]], flat[:, [0, 2]])        # only heights change
+
+
 def test_lips_meet_at_rest_and_do_not_pass_through_each_other(model):
     """The rest face's lips are closed (config rest_face); pressed together by the mentalis and the orbicularis
     oris (without contact the lower lip rose .25 / .49 / .58 cm past the upper), the state keeps them the

@@ -7,9 +7,13 @@
 # Fear's corrugator 1 and procerus .5 (were .8 and 1; session 24, with the brow lowerers and the frontalis medialis
 # stronger, config/face/muscles.yaml): our extractor's fear AU01 / AU04 rise .16 / .14 (.15 / .07 at .8 and 1);
 # OpenFace's 2.49 / 2.24.
+# Session 25 (the chin shortened, config/face/tissue.yaml rest_face.chin_lift_cm): MediaPipe's browInnerUp, which our
+# AU01 reads, fell for the same brows, and our extractor's sadness AU01 rise read .015 and fear's -.012 (OpenFace 2.07 and
+# 2.58). Sadness's corrugator .3 (was .5) and fear's .8 (was 1): on the sheet (512 px) ours read sadness AU01 / AU04
+# .41 / .45, fear .30 / .14 (the test's 256 px renders: fear .22 / .13), OpenFace sadness 1.58 / 1.72, fear 2.53 / 1.94.
 joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 0.5, orbicularis_oculi_orbitalis: 0.6, jaw_rotation: 0.15}
-sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.5, depressor_anguli_oris: 1.0, mentalis: 0.4}
+sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.3, depressor_anguli_oris: 1.0, mentalis: 0.4}
 anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.8, procerus: 0.8, orbicularis_oculi_palpebralis: 1.0, orbicularis_oris_peripheralis: 1.0, levator_palpebrae_superioris: 0.4}
-fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 1.0, levator_palpebrae_superioris: 1.0, risorius: 1.0, platysma: 0.8, jaw_rotation: 0.35}
+fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 1.0, platysma: 0.8, jaw_rotation: 0.35}
 disgust:  {levator_labii_superioris: 1.0, zygomaticus_minor: 0.5, levator_labii_superioris_alaeque_nasi: 1.0, depressor_anguli_oris: 1.0}
 surprise: {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, levator_palpebrae_superioris: 1.0, jaw_rotation: 0.6, depressor_labii_inferioris: 0.3}

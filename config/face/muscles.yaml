@@ -20,6 +20,8 @@
 # trained on the face of force 10, and on WolfgangLanger (OpenFace, median / mean r) 20 read .531 / .468 and our skill
 # .759, 15 .599 / .462 and .793 (main .664 / .451, .810). Other muscles' forces x1.4-2 moved OpenFace's readings by
 # less than its own noise (docs/face.md, session 23).
+# Zygomaticus major 17.5 (session 25, with the chin shortened, tissue.yaml rest_face.chin_lift_cm .5): the shorter chin
+# lowered OpenFace's joy AU12 rise at 15 from 1.42 to 1.19; at 17.5 it reads 1.38 (20: 1.60, but WolfgangLanger .584).
 # Brow lowerers (session 24): the corrugator spares the lids (43 % of its pull fell on the lid region: the three
 # lowerers at 1 dragged the upper lid's margin 2.4 cm toward the nose, past the inner eye corner; sparing the lids at
 # force 9, .74 cm) and is 18 (was 9), the depressor supercilii and procerus 6 (were 3; the margin now slides 1.6 cm,
@@ -55,7 +57,7 @@ muscles:
   - {name: zygomaticus_minor, type: linear, aus: [AU10, AU11], attachment: {landmark: 117, offset: [0.0, -0.3, 0.0], depth: 0.6},
      insertion: {landmark: 40, offset: [0.0, 0.0, 0.0]}, width: 0.9, reach: 0.25, force: 5.4}
   - {name: zygomaticus_major, type: linear, aus: [AU12, AU06], attachment: {landmark: 227, offset: [0.6, 0.0, 0.8], depth: 0.6},
-     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 15.0}
+     insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 1.0, reach: 0.2, force: 17.5}
   - {name: levator_anguli_oris, type: linear, aus: [AU12, AU13], attachment: {landmark: 203, offset: [0.0, 0.4, 0.0], depth: 0.6},
      insertion: {landmark: 61, offset: [0.0, 0.0, 0.0]}, width: 0.8, reach: 0.2, force: 1.8}
   - {name: buccinator, type: linear, aus: [AU14], attachment: {landmark: 177, offset: [0.8, -1.6, 1.0], depth: 0.8},

@@ -6,6 +6,10 @@ rest_face:                 # the canonical mesh relaxed before the tissue is bui
   brow_falloff_cm: 1.2       # Gaussian width of the drop around the brow line
   brow_lid_clearance_cm: 0.35  # no drop up to this far above the upper lid margins ...
   brow_fade_cm: 0.8          # ... full drop this much higher
+  chin_lift_cm: 0.5          # the lower face shortened: below the lower lip the nodes rise with their depth under it,
+                             # the chin's lowest point by this. The canonical mesh's stomion-menton is 5.15 cm against
+                             # 2.16 subnasale-stomion (1 : 2.4; adults about 1 : 2). OpenFace read the neutral render's
+                             # AU26 1.35 (.99 at .5, .70 at .9): a long chin reads as a dropped jaw (session 25)
   close_lips: true           # the inner lip contours meet (neutral AU25 1.04 -> .41; the canonical gap is .55 cm)
   lip_gap_cm: 0.04           # what is left between them
   lip_falloff_cm: 0.9        # the lips move as a whole within this distance of the inner contour ...

@@ -1,15 +1,16 @@
 """The face at rest. MediaPipe's canonical mesh is an average face that reads startled: its brows sit 2.2 cm
-above the eye line and its lips are parted 0.55 cm over the teeth (OpenFace reads it AU02 1.7, AU25 1.0).
-Before the tissue is built, the brows come down and the lips close (config/face/tissue.yaml `rest_face`);
-the lid margins, the mouth corners and everything outside the fall-off stay where they are."""
+above the eye line, its lips are parted 0.55 cm over the teeth (OpenFace reads it AU02 1.7, AU25 1.0) and its
+chin is long (stomion to menton 2.4 times subnasale to stomion). Before the tissue is built, the brows come down,
+the chin comes up and the lips close (config/face/tissue.yaml `rest_face`); the lid margins, the mouth corners
+and everything outside the fall-offs stay where they are."""
 import numpy as np
 
 from .mesh import LOWER_INNER_LIP, N_LANDMARKS, RIGHT_BROW, LEFT_BROW, UPPER_INNER_LIP
 
 
 def relax(vertices, cfg):
-    """A copy of the canonical `vertices` (the first N_LANDMARKS are moved) with `cfg`'s brow drop and lip
-    closure applied."""
+    """A copy of the canonical `vertices` (the first N_LANDMARKS are moved) with `cfg`'s brow drop, chin lift
+    and lip closure applied."""
     v = np.array(vertices, dtype=np.float64)
     base = v[:N_LANDMARKS].copy()
     drop = float(cfg['brow_drop_cm'])
@@ -22,6 +23,12 @@ def relax(vertices, cfg):
         lids = base[[159, 386], 1].mean()
         weight *= np.clip((base[:, 1] - lids - float(cfg['brow_lid_clearance_cm'])) / float(cfg['brow_fade_cm']), 0, 1)
         v[:N_LANDMARKS, 1] -= drop * weight
+    lift = float(cfg['chin_lift_cm'])
+    if lift:
+        # the lower face shortened: below the lower lip every node rises in proportion to its depth under the
+        # lip, the chin's lowest point (landmark 152) by `chin_lift_cm`
+        top, bottom = base[17, 1], base[152, 1]
+        v[:N_LANDMARKS, 1] += lift * np.clip((top - base[:, 1]) / (top - bottom), 0.0, 1.0)
     if cfg['close_lips']:
         v[:N_LANDMARKS] = _close_lips(base, v[:N_LANDMARKS], cfg)
     return v
