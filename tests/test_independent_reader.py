@@ -67,6 +67,17 @@ def test_openface_reads_frames_as_its_stills_and_a_video_frame_by_frame(asset):
 
 
 @needs_openface
+def test_a_still_reads_the_same_whatever_is_read_beside_it(asset):
+    """Each still is a sequence of its own: its reading does not depend on the images before it (read as
+    one folder, identical renders read up to .15 apart in different batches)."""
+    from face_perception.openface_reader import au_matrix, read_images_with_openface
+    happy, anger, surprise = asset('happy.jpg'), asset('anger.jpg'), asset('surprise.jpg')
+    alone = au_matrix(read_images_with_openface(OPENFACE, [happy]))[0][0]
+    after_others = au_matrix(read_images_with_openface(OPENFACE, [surprise, anger, happy]))[0][2]
+    np.testing.assert_array_equal(alone, after_others)
+
+
+@needs_openface
 def test_evaluate_with_openface_scores_what_openface_sees(tmp_path, asset):
     folder = tmp_path / 'stills'
     folder.mkdir()

@@ -11,9 +11,14 @@
 # AU01 reads, fell for the same brows, and our extractor's sadness AU01 rise read .015 and fear's -.012 (OpenFace 2.07 and
 # 2.58). Sadness's corrugator .3 (was .5) and fear's .8 (was 1): on the sheet (512 px) ours read sadness AU01 / AU04
 # .41 / .45, fear .30 / .14 (the test's 256 px renders: fear .22 / .13), OpenFace sadness 1.58 / 1.72, fear 2.53 / 1.94.
+# Session 26 (OpenFace now reads every still as a sequence of its own, face_perception/openface_reader.py): anger's
+# brow lowerers .5 (were .8), its lid tightener .6 (1), its levator palpebrae 1 (.4), with the marginal orbicularis .5
+# and the mentalis .6 pressing the lips: OpenFace's anger AU23 rise 1.04 (.87), AU05 -.28 (-.74; the lowered brow still
+# pushes the lid down), AU04 / AU07 2.7 / 1.6. Fear's risorius .7 (1), platysma .5 (.8), jaw .6 (.35), depressor
+# labii inferioris .5: its mouth opens instead of stretching shut, AU26 over 1 (.57), AU20 still about 2.
 joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 0.5, orbicularis_oculi_orbitalis: 0.6, jaw_rotation: 0.15}
 sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.3, depressor_anguli_oris: 1.0, mentalis: 0.4}
-anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.8, procerus: 0.8, orbicularis_oculi_palpebralis: 1.0, orbicularis_oris_peripheralis: 1.0, levator_palpebrae_superioris: 0.4}
-fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 1.0, platysma: 0.8, jaw_rotation: 0.35}
+anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.5, procerus: 0.5, orbicularis_oculi_palpebralis: 0.6, orbicularis_oris_peripheralis: 1.0, orbicularis_oris_marginalis: 0.5, mentalis: 0.6, levator_palpebrae_superioris: 1.0}
+fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 0.7, platysma: 0.5, jaw_rotation: 0.6, depressor_labii_inferioris: 0.5}
 disgust:  {levator_labii_superioris: 1.0, zygomaticus_minor: 0.5, levator_labii_superioris_alaeque_nasi: 1.0, depressor_anguli_oris: 1.0}
 surprise: {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, levator_palpebrae_superioris: 1.0, jaw_rotation: 0.6, depressor_labii_inferioris: 0.3}

@@ -32,21 +32,29 @@ def check_binary(binary):
 
 
 def _run(binary, input_args, name, work, static, timeout_s, what):
-    """Run FeatureExtraction on `input_args` (`-fdir DIR` or `-f FILE`) and return the rows of the CSV it
-    writes as `name`.csv, or a RuntimeError with the tail of its output."""
+    """Run FeatureExtraction on `input_args` (`-fdir DIR` or `-f FILE`, possibly several) and return the
+    rows of the CSV it writes as `name`.csv (None: the caller reads the CSVs), or a RuntimeError with the
+    tail of its output."""
     command = [str(binary), *input_args, '-mloc', CLNF_MODEL, '-aus', '-pose', '-out_dir', str(Path(work) / 'out')]
     if static:
-        command.insert(3, '-au_static')
+        command.append('-au_static')
     try:
         done = subprocess.run(command, cwd=binary.parent, capture_output=True, text=True, timeout=timeout_s)
     except subprocess.TimeoutExpired:
         raise RuntimeError(f'OpenFace {binary} took over {timeout_s} s on {what}') from None
     except OSError as error:
         raise RuntimeError(f'OpenFace {binary} could not be started: {error}') from None
-    csv_path = Path(work) / 'out' / f'{name}.csv'
-    if done.returncode != 0 or not csv_path.is_file():
+    if done.returncode != 0:
         tail = (done.stdout + done.stderr)[-800:]
         raise RuntimeError(f'OpenFace {binary} failed (exit {done.returncode}) on {what}:\n{tail}')
+    if name is None:
+        return None
+    return _read_csv(Path(work) / 'out' / f'{name}.csv', binary, what, done.stdout + done.stderr)
+
+
+def _read_csv(csv_path, binary, what, output=''):
+    if not csv_path.is_file():
+        raise RuntimeError(f'OpenFace {binary} wrote no {csv_path.name} for {what}:\n{output[-800:]}')
     return read_openface_csv(csv_path)
 
 
@@ -55,10 +63,11 @@ def read_images_with_openface(binary, images, static=True, timeout_s=600):
     image in `images`, in their order.  Stills go through `-fdir` (OpenFace's `-f` decodes through FFmpeg
     and shifts AUs); `static` selects the static AU models (no person-specific neutral calibration).
 
-    `-fdir` reads a folder as one video, and OpenFace's post-processing smooths every AU with a moving
-    average over 3 frames, so a still read beside others takes a third of each neighbour's reading.  Each
-    image is therefore given three times in a row and the middle copy's row is its reading (the average
-    of three equal readings; its landmarks are also tracked from a fit to the same image)."""
+    `-fdir` reads a folder as one video: landmarks are tracked from the previous frame's fit and every AU
+    is smoothed with a moving average over 3 frames.  Read as one folder, a still's reading therefore
+    depended on the image before it (identical renders read up to .15 apart in different batches).  Each
+    image gets its own folder, a sequence of its own (FeatureExtraction resets its models between the
+    `-fdir` arguments of one run), holding it three times; the middle copy's row is its reading."""
     binary = check_binary(binary)
     images = [Path(p) for p in images]
     for image in images:
@@ -67,15 +76,21 @@ def read_images_with_openface(binary, images, static=True, timeout_s=600):
     if not images:
         return []
     with tempfile.TemporaryDirectory(prefix='neuroface_openface_') as work:
-        folder = Path(work) / 'images'
-        folder.mkdir()
-        for k, image in enumerate(images):      # numbered copies: -fdir reads in name order
-            for copy in range(COPIES):
-                shutil.copyfile(image, folder / f'{k:06d}_{copy}{image.suffix.lower()}')
-        rows = _run(binary, ['-fdir', str(folder)], 'images', work, static, timeout_s, f'{len(images)} images')
-    if len(rows) != COPIES * len(images):
-        raise RuntimeError(f'OpenFace wrote {len(rows)} rows for {COPIES} x {len(images)} images')
-    return rows[COPIES // 2::COPIES]
+        arguments = []
+        for k, image in enumerate(images):
+            folder = Path(work) / f'image{k:06d}'
+            folder.mkdir()
+            for copy in range(COPIES):      # -fdir reads in name order
+                shutil.copyfile(image, folder / f'{copy}{image.suffix.lower()}')
+            arguments += ['-fdir', str(folder)]
+        _run(binary, arguments, None, work, static, timeout_s, f'{len(images)} images')
+        rows = []
+        for k, image in enumerate(images):
+            sequence = _read_csv(Path(work) / 'out' / f'image{k:06d}.csv', binary, f'{image}')
+            if len(sequence) != COPIES:
+                raise RuntimeError(f'OpenFace wrote {len(sequence)} rows for {COPIES} copies of {image}')
+            rows.append(sequence[COPIES // 2])
+    return rows
 
 
 def read_frames_with_openface(binary, frames, static=True, timeout_s=600):
