@@ -15,8 +15,10 @@
 # brow lowerers .5 (were .8), its lid tightener .6 (1), its levator palpebrae 1 (.4), with the marginal orbicularis .5
 # and the mentalis .6 pressing the lips: OpenFace's anger AU23 rise 1.04 (.87), AU05 -.28 (-.74; the lowered brow still
 # pushes the lid down), AU04 / AU07 2.7 / 1.6. Fear's risorius .7 (1), platysma .5 (.8), jaw .6 (.35), depressor
-# labii inferioris .5: its mouth opens instead of stretching shut, AU26 over 1 (.57), AU20 still about 2.
-joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 0.5, orbicularis_oculi_orbitalis: 0.6, jaw_rotation: 0.15}
+# labii inferioris .5: its mouth opens instead of stretching shut: AU26 1.14 (.57), AU20 2.43 (2.18). Joy's levator
+# anguli oris 1 (.5), orbital orbicularis 1 (.6), with zygomaticus minor .6 and levator labii superioris .3 (the upper
+# lip rises over the teeth, as in a broad smile) and the jaw .2 (.15): OpenFace's AU06 / AU12 rise 1.03 / 1.74 (.54 / 1.28).
+joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 1.0, orbicularis_oculi_orbitalis: 1.0, zygomaticus_minor: 0.6, levator_labii_superioris: 0.3, jaw_rotation: 0.2}
 sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.3, depressor_anguli_oris: 1.0, mentalis: 0.4}
 anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.5, procerus: 0.5, orbicularis_oculi_palpebralis: 0.6, orbicularis_oris_peripheralis: 1.0, orbicularis_oris_marginalis: 0.5, mentalis: 0.6, levator_palpebrae_superioris: 1.0}
 fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 0.7, platysma: 0.5, jaw_rotation: 0.6, depressor_labii_inferioris: 0.5}
