@@ -118,8 +118,9 @@ def test_the_rest_face_shortens_the_chin_and_leaves_the_face_above_the_lower_lip
 
 def test_lips_meet_at_rest_and_do_not_pass_through_each_other(model):
     """The rest face's lips are closed (config rest_face); pressed together by the mentalis and the orbicularis
-    oris (without contact the lower lip rose .25 / .49 / .58 cm past the upper), the state keeps them the
-    contact gap apart and the surface shown at most 1 mm past each other."""
+    oris (without contact the lower lip rose .25 / .49 / .58 cm past the upper), the state (held by the
+    constrained solver's stiff pair terms) lets them at most .3 mm past each other and the surface shown keeps
+    the contact gap (within .1 mm)."""
     model.reset()
     model.settle(neutral_activation())
     assert 0.0 <= model.skin[13, 1] - model.skin[14, 1] < 0.1, 'lips parted at rest'
@@ -128,8 +129,8 @@ def test_lips_meet_at_rest_and_do_not_pass_through_each_other(model):
                     {'mentalis': 1.0, 'orbicularis_oris_peripheralis': 1.0}):
         model.reset()
         model.settle(activation_from_dict(pressed))
-        assert np.min(model.x[upper, 1] - model.x[lower, 1]) >= model.lip_contact_gap - 1e-9, pressed
-        assert np.min(model.skin[upper, 1] - model.skin[lower, 1]) > -0.1, pressed
+        assert np.min(model.x[upper, 1] - model.x[lower, 1]) > -0.03, pressed
+        assert np.min(model.skin[upper, 1] - model.skin[lower, 1]) > model.lip_contact_gap - 0.01, pressed
         assert model.inverted_elements() == 0, pressed
 
 
@@ -185,6 +186,21 @@ def test_constrained_settle_converges_where_the_projected_one_cycles(model):
     config['solver']['settle_solver'] = 'exact'
     with pytest.raises(ValueError, match='solver.settle_solver'):
         FaceModel(tissue_config=config)
+
+
+def test_lips_pressed_at_a_mouth_corner_settle(model):
+    """Draws 26 and 29 of face_stability.py (seed 1) press the lips together near a mouth corner.  With the
+    lip contact as a projection after each solve the corner node (inner-lip landmark 78 / 308) moved 1-2 mm a
+    round at 2,000 and at 6,000 iterations; as pair terms of the constrained solve (solver.constrained
+    lip_contact_weight) both settle to a .1 mm round (280 and 680 iterations)."""
+    rng = np.random.default_rng(1)
+    draws = [rng.uniform(0, 1, len(ACTUATOR_NAMES)) * (rng.uniform(size=len(ACTUATOR_NAMES)) < 0.3) for _ in range(30)]
+    for k in (26, 29):
+        model.reset()
+        model.settle(draws[k], max_iterations=2000, tolerance=0.01)
+        assert model.settle_iterations_used < 1000, k
+        assert model.inverted_elements() == 0, k
+    model.reset()
 
 
 def test_video_frames_hold_still_and_let_go(model):

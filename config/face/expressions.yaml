@@ -20,7 +20,7 @@
 # lip rises over the teeth, as in a broad smile) and the jaw .2 (.15): OpenFace's AU06 / AU12 rise 1.03 / 1.74 (.54 / 1.28).
 joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 1.0, orbicularis_oculi_orbitalis: 1.0, zygomaticus_minor: 0.6, levator_labii_superioris: 0.3, jaw_rotation: 0.2}
 sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.3, depressor_anguli_oris: 1.0, mentalis: 0.4}
-anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.5, procerus: 0.5, orbicularis_oculi_palpebralis: 0.6, orbicularis_oris_peripheralis: 1.0, orbicularis_oris_marginalis: 0.5, mentalis: 0.6, levator_palpebrae_superioris: 1.0}
+anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.5, procerus: 0.5, orbicularis_oculi_palpebralis: 0.6, orbicularis_oris_peripheralis: 1.0, orbicularis_oris_marginalis: 0.7, mentalis: 0.6, levator_palpebrae_superioris: 1.0}
 fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 0.7, platysma: 0.5, jaw_rotation: 0.6, depressor_labii_inferioris: 0.5}
 disgust:  {levator_labii_superioris: 1.0, zygomaticus_minor: 0.5, levator_labii_superioris_alaeque_nasi: 1.0, depressor_anguli_oris: 1.0}
 surprise: {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, levator_palpebrae_superioris: 1.0, jaw_rotation: 0.6, depressor_labii_inferioris: 0.3}

@@ -2,6 +2,7 @@
 eyelids that do not cross their closing line, eyeball non-penetration."""
 import numba
 import numpy as np
+import scipy.sparse as sp
 
 
 @numba.njit(cache=True, nogil=True)
@@ -49,7 +50,7 @@ class ConstraintTerms:
     is itself, so the term only slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
     without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
 
-    def __init__(self, model, weight):
+    def __init__(self, model, weight, lip_weight):
         n = model.n_surface
         by_layer = lambda mask: np.concatenate([layer * n + np.nonzero(mask)[0] for layer in range(3)])
         self.weight = float(weight)
@@ -65,6 +66,18 @@ class ConstraintTerms:
         self.diagonal = np.zeros(model.n_free)
         for rows in (self.skull_rows, self.eye_rows, self.lid_rows):
             np.add.at(self.diagonal, rows, self.weight)
+        # Lip contact as pair terms, lip_weight * |x_upper - x_lower - d|^2 in every layer, d the pair's present
+        # difference with the epidermis's vertical overlap (under lip_contact_gap) taken out.  As a projection
+        # after the solve (the projected solver's `_apply_lip_contact`) it made the mouth's corners cycle by
+        # 1-2 mm a round for ever in 2 of 100 random settles.
+        self._upper, self._lower = model.lip_pairs[:, 0], model.lip_pairs[:, 1]
+        self._lip_gap = model.lip_contact_gap
+        self.pair_upper_rows = np.concatenate([layer * n + self._upper for layer in range(3)])
+        self.pair_lower_rows = np.concatenate([layer * n + self._lower for layer in range(3)])
+        self.lip_weight = float(lip_weight)
+        u, l, w = self.pair_upper_rows, self.pair_lower_rows, np.full(len(self.pair_upper_rows), self.lip_weight)
+        self.pair_matrix = sp.coo_matrix((np.concatenate([w, w, -w, -w]), (np.concatenate([u, l, u, l]),
+                                          np.concatenate([u, l, l, u]))), shape=(model.n_free,) * 2).tocsc()
 
     def add_rhs(self, x, skull, skull_normal, rhs):
         """rhs += weight x each constrained node's projection (x: the free nodes, skull and skull_normal now)."""
@@ -87,3 +100,9 @@ class ConstraintTerms:
                    | ((self._lid_side < 0) & (target[:, 1] > self._lid_line)))
         target[crossed, 1] = self._lid_line[crossed]
         rhs[self.lid_rows] += self.weight * target
+
+        difference = x[self.pair_upper_rows] - x[self.pair_lower_rows]
+        overlap = np.maximum(self._lip_gap - (x[self._upper, 1] - x[self._lower, 1]), 0.0)
+        difference[:, 1] += np.tile(overlap, 3)
+        np.add.at(rhs, self.pair_upper_rows, self.lip_weight * difference)
+        np.add.at(rhs, self.pair_lower_rows, -self.lip_weight * difference)

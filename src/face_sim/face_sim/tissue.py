@@ -476,7 +476,8 @@ class FaceModel:
                 # only the frame's final iterate needs it (the next frame starts from it)
                 if project_every or k == iterations - 1:
                     self._project_inversions(x_new)
-            self._apply_lip_contact(x_new)
+            if not constrained:     # the constrained solve holds the lips apart with its own terms
+                self._apply_lip_contact(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
             self.x = x_new
@@ -557,8 +558,9 @@ class FaceModel:
         """The constrained solver's config (solver.constrained); its terms and matrix built at first use."""
         c = self.config['solver']['constrained']
         if self._terms is None:
-            self._terms = ConstraintTerms(self, c['constraint_weight'])
-            self._terms_system = _CholeskySolve(self.matrix + sp.diags(self._terms.diagonal, format='csc'))
+            self._terms = ConstraintTerms(self, c['constraint_weight'], c['lip_contact_weight'])
+            self._terms_system = _CholeskySolve(self.matrix + sp.diags(self._terms.diagonal, format='csc')
+                                               + self._terms.pair_matrix)
         return c
 
     def _show(self, carry=False):
