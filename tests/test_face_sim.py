@@ -203,6 +203,20 @@ def test_lips_pressed_at_a_mouth_corner_settle(model):
     model.reset()
 
 
+def test_settles_under_the_nose_do_not_cycle(model):
+    """Draws 57 and 91 of face_stability.py (seed 1) cycled for ever at fascia nodes under the nose (period
+    about 300 iterations, 1.5 mm): the explicit volume force overshot where the fascia's springs are soft.  With
+    the proximal term of the constrained solve (solver.constrained.proximal_weight) both settle to a .1 mm round."""
+    rng = np.random.default_rng(1)
+    draws = [rng.uniform(0, 1, len(ACTUATOR_NAMES)) * (rng.uniform(size=len(ACTUATOR_NAMES)) < 0.3) for _ in range(92)]
+    for k in (57, 91):
+        model.reset()
+        model.settle(draws[k], max_iterations=2000, tolerance=0.01)
+        assert model.settle_iterations_used < 1000, k
+        assert model.inverted_elements() == 0, k
+    model.reset()
+
+
 def test_video_frames_hold_still_and_let_go(model):
     """At a constant activation in video mode the surface shown holds still, even where the shown pass
     reshapes a compressed region (the nostrils under the alar levator: 3 mm jumps from frame to frame

@@ -91,6 +91,10 @@ solver:
     lip_contact_weight: 50.0   # the closed lips' pair terms (lip_contact_gap_cm; session 26): as a projection after each
                                # solve the mouth's corners cycled by 1-2 mm a round in 2 of 100 random settles; at 5
                                # orbicularis oris 1 pushed the lips 1.5 mm through each other, at 50 .13 mm
+    proximal_weight: 3.0       # weight of |x - previous iterate|^2 on the epidermis and fascia nodes (same equilibrium;
+                               # session 27): the explicit volume force overshot at the soft fascia under the nose and 2
+                               # of 100 random settles cycled for ever (period ~300 iterations, 1.5 mm); 0 there: both
+                               # at the 2,000 cap, 1: one, 3: 460 and 280 iterations (matrix diagonal: fascia ~30)
     chebyshev_rho: 0.0         # the acceleration kept the constrained settle from converging (.5: 1 of 30 at the cap)
     iterations_per_frame: 4    # video frames, warm-started (replay of the transfer's activations by OpenFace: 4, 6
                                # and 8 read .656, .648 and .653 median r; 13.8 against 27-30 ms a frame at 8)

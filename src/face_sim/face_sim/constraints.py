@@ -50,7 +50,7 @@ class ConstraintTerms:
     is itself, so the term only slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
     without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
 
-    def __init__(self, model, weight, lip_weight):
+    def __init__(self, model, weight, lip_weight, proximal_weight=0.0):
         n = model.n_surface
         by_layer = lambda mask: np.concatenate([layer * n + np.nonzero(mask)[0] for layer in range(3)])
         self.weight = float(weight)
@@ -66,6 +66,14 @@ class ConstraintTerms:
         self.diagonal = np.zeros(model.n_free)
         for rows in (self.skull_rows, self.eye_rows, self.lid_rows):
             np.add.at(self.diagonal, rows, self.weight)
+        # A proximal term, proximal_weight * |x - x_k|^2 on the epidermis and fascia nodes (x_k the iterate the
+        # step starts from): at a fixed point it vanishes, so the equilibrium is the same.  The volume force
+        # (tissue_forces.volume_rhs) is explicit in the global step; where it is stiffer than the soft fascia's
+        # springs each step overshot, and 2 of 100 random settles cycled for ever (period about 300 iterations,
+        # 1.5 mm, under the nose).  The term damps that overshoot.
+        self.proximal_weight = float(proximal_weight)
+        self.proximal_rows = np.r_[np.arange(n), 2 * n + np.arange(n)]
+        self.diagonal[self.proximal_rows] += self.proximal_weight
         # Lip contact as pair terms, lip_weight * |x_upper - x_lower - d|^2 in every layer, d the pair's present
         # difference with the epidermis's vertical overlap (under lip_contact_gap) taken out.  As a projection
         # after the solve (the projected solver's `_apply_lip_contact`) it made the mouth's corners cycle by
@@ -100,6 +108,8 @@ class ConstraintTerms:
                    | ((self._lid_side < 0) & (target[:, 1] > self._lid_line)))
         target[crossed, 1] = self._lid_line[crossed]
         rhs[self.lid_rows] += self.weight * target
+
+        rhs[self.proximal_rows] += self.proximal_weight * x[self.proximal_rows]
 
         difference = x[self.pair_upper_rows] - x[self.pair_lower_rows]
         overlap = np.maximum(self._lip_gap - (x[self._upper, 1] - x[self._lower, 1]), 0.0)

@@ -558,7 +558,7 @@ class FaceModel:
         """The constrained solver's config (solver.constrained); its terms and matrix built at first use."""
         c = self.config['solver']['constrained']
         if self._terms is None:
-            self._terms = ConstraintTerms(self, c['constraint_weight'], c['lip_contact_weight'])
+            self._terms = ConstraintTerms(self, c['constraint_weight'], c['lip_contact_weight'], c['proximal_weight'])
             self._terms_system = _CholeskySolve(self.matrix + sp.diags(self._terms.diagonal, format='csc')
                                                + self._terms.pair_matrix)
         return c
