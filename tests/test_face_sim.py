@@ -188,33 +188,32 @@ def test_constrained_settle_converges_where_the_projected_one_cycles(model):
         FaceModel(tissue_config=config)
 
 
-def test_lips_pressed_at_a_mouth_corner_settle(model):
-    """Draws 26 and 29 of face_stability.py (seed 1) press the lips together near a mouth corner.  With the
-    lip contact as a projection after each solve the corner node (inner-lip landmark 78 / 308) moved 1-2 mm a
-    round at 2,000 and at 6,000 iterations; as pair terms of the constrained solve (solver.constrained
-    lip_contact_weight) both settle to a .1 mm round (280 and 680 iterations)."""
+def assert_stability_draws_settle(model, indices):
+    """face_stability.py's random stills (seed 1) at `indices` settle to a .1 mm round well inside its cap."""
     rng = np.random.default_rng(1)
-    draws = [rng.uniform(0, 1, len(ACTUATOR_NAMES)) * (rng.uniform(size=len(ACTUATOR_NAMES)) < 0.3) for _ in range(30)]
-    for k in (26, 29):
+    size = len(ACTUATOR_NAMES)
+    draws = [rng.uniform(0, 1, size) * (rng.uniform(size=size) < 0.3) for _ in range(max(indices) + 1)]
+    for k in indices:
         model.reset()
         model.settle(draws[k], max_iterations=2000, tolerance=0.01)
         assert model.settle_iterations_used < 1000, k
         assert model.inverted_elements() == 0, k
     model.reset()
+
+
+def test_lips_pressed_at_a_mouth_corner_settle(model):
+    """Draws 26 and 29 of face_stability.py (seed 1) press the lips together near a mouth corner.  With the
+    lip contact as a projection after each solve the corner node (inner-lip landmark 78 / 308) moved 1-2 mm a
+    round at 2,000 and at 6,000 iterations; as pair terms of the constrained solve (solver.constrained
+    lip_contact_weight) both settle to a .1 mm round (280 and 680 iterations)."""
+    assert_stability_draws_settle(model, (26, 29))
 
 
 def test_settles_under_the_nose_do_not_cycle(model):
     """Draws 57 and 91 of face_stability.py (seed 1) cycled for ever at fascia nodes under the nose (period
     about 300 iterations, 1.5 mm): the explicit volume force overshot where the fascia's springs are soft.  With
     the proximal term of the constrained solve (solver.constrained.proximal_weight) both settle to a .1 mm round."""
-    rng = np.random.default_rng(1)
-    draws = [rng.uniform(0, 1, len(ACTUATOR_NAMES)) * (rng.uniform(size=len(ACTUATOR_NAMES)) < 0.3) for _ in range(92)]
-    for k in (57, 91):
-        model.reset()
-        model.settle(draws[k], max_iterations=2000, tolerance=0.01)
-        assert model.settle_iterations_used < 1000, k
-        assert model.inverted_elements() == 0, k
-    model.reset()
+    assert_stability_draws_settle(model, (57, 91))
 
 
 def test_video_frames_hold_still_and_let_go(model):
