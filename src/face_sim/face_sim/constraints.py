@@ -50,7 +50,7 @@ class ConstraintTerms:
     is itself, so the term only slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
     without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
 
-    def __init__(self, model, weight, lip_weight, proximal_weight=0.0):
+    def __init__(self, model, weight, lip_weight, proximal_weight):
         n = model.n_surface
         by_layer = lambda mask: np.concatenate([layer * n + np.nonzero(mask)[0] for layer in range(3)])
         self.weight = float(weight)
