@@ -468,15 +468,15 @@ class FaceModel:
                 omega = 2.0 / (2.0 - rho * rho) if k == 1 else 4.0 / (4.0 - rho * rho * omega)
                 x_new = omega * (x_new - previous) + previous
             self._apply_blink(x_new, blink)
-            if not constrained:
+            if not constrained:     # constrained: the constraints and lip contact are terms of the global step,
+                                    # and no anti-inversion runs inside the loop
                 enforce_constraints(x_new, self.skull, self.constraint_normal_now, self.min_gap_now, self.has_skull,
                                     self.eye_centres, self.eye_constraint_radius, self.eye_node, self.lid_side,
                                     self.eye_line, self.sphere_eye, n)
-                # last: the anti-inversion projection (see _show for the surface shown); in per-frame steps
-                # only the frame's final iterate needs it (the next frame starts from it)
+                # the anti-inversion projection (see _show for the surface shown); in per-frame steps only the
+                # frame's final iterate needs it (the next frame starts from it)
                 if project_every or k == iterations - 1:
                     self._project_inversions(x_new)
-            if not constrained:     # the constrained solve holds the lips apart with its own terms
                 self._apply_lip_contact(x_new)
             change = np.abs(x_new - self.x).max()
             previous = self.x
