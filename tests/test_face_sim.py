@@ -216,6 +216,32 @@ def test_settles_under_the_nose_do_not_cycle(model):
     assert_stability_draws_settle(model, (57, 91))
 
 
+def test_a_settle_the_explicit_volume_force_kept_cycling_converges(model):
+    """The full benchmark's still 78 (draw 1,578 of seed 1, after its 1,500 video frames) cycled for ever under
+    the nose with the explicit volume force, proximal term and all; with volume preservation as a term of the
+    global step (solver.constrained.implicit_volume) it settles to a .1 mm round (800 iterations)."""
+    assert_stability_draws_settle(model, (1578,))
+
+
+def test_the_implicit_volume_term_pushes_as_the_explicit_force(model):
+    """At any state the implicit volume term's right side minus its matrix times the state is the explicit
+    volume force (tissue_forces.volume_rhs), so the two have the same equilibria."""
+    from face_sim.constraints import ConstraintTerms
+    from face_sim.tissue_forces import volume_projection_rhs, volume_rhs
+    implicit = ConstraintTerms(model, 5.0, 50.0, 3.0, True)
+    volume_matrix = implicit.pair_matrix - ConstraintTerms(model, 5.0, 50.0, 3.0, False).pair_matrix
+    x = model.rest + np.random.default_rng(0).normal(0.0, 0.05, model.rest.shape)
+    n = model.n_surface
+    pushed = np.zeros_like(x)
+    volume_projection_rhs(x, model.prisms, model.rest_volume, model.volume_scale, implicit.volume_rest_norm,
+                          implicit.volume_weight, n, pushed)
+    pushed -= volume_matrix @ x
+    explicit = np.zeros_like(x)
+    volume_rhs(x, model.prisms, model.rest_volume, model.volume_scale, model.volume_stiffness, n, explicit)
+    assert np.abs(explicit).max() > 0.01
+    np.testing.assert_allclose(pushed, explicit, atol=1e-9)
+
+
 def test_video_frames_hold_still_and_let_go(model):
     """At a constant activation in video mode the surface shown holds still, even where the shown pass
     reshapes a compressed region (the nostrils under the alar levator: 3 mm jumps from frame to frame

@@ -22,9 +22,11 @@
 # Session 27 (the constrained solve's proximal term, tissue.yaml solver.constrained.proximal_weight): anger's settle
 # had stopped 3 mm short of its equilibrium (1.5 mm now), and its AU23 read .90 at marginal orbicularis .7 with the
 # mentalis .6; marginal orbicularis 1 with the mentalis .4: AU23 1.04 (1 / .6: .99, 1 / .8: .82), AU05 -1.03 (-.66).
+# Session 28 (volume preservation implicit, tissue.yaml solver.constrained.implicit_volume: anger's settle converges):
+# with the mentalis .4 its AU23 read .97, at .5 1.03, at .6 1.07 (AU05 -.35, AU07 1.68): the mentalis .6.
 joy:      {zygomaticus_major: 1.0, levator_anguli_oris: 1.0, orbicularis_oculi_orbitalis: 1.0, zygomaticus_minor: 0.6, levator_labii_superioris: 0.3, jaw_rotation: 0.2}
 sadness:  {frontalis_medialis: 1.0, corrugator_supercilii: 0.3, depressor_anguli_oris: 1.0, mentalis: 0.4}
-anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.5, procerus: 0.5, orbicularis_oculi_palpebralis: 0.6, orbicularis_oris_peripheralis: 1.0, orbicularis_oris_marginalis: 1.0, mentalis: 0.4, levator_palpebrae_superioris: 1.0}
+anger:    {corrugator_supercilii: 1.0, depressor_supercilii: 0.5, procerus: 0.5, orbicularis_oculi_palpebralis: 0.6, orbicularis_oris_peripheralis: 1.0, orbicularis_oris_marginalis: 1.0, mentalis: 0.6, levator_palpebrae_superioris: 1.0}
 fear:     {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, procerus: 0.5, corrugator_supercilii: 0.8, levator_palpebrae_superioris: 1.0, risorius: 0.7, platysma: 0.5, jaw_rotation: 0.6, depressor_labii_inferioris: 0.5}
 disgust:  {levator_labii_superioris: 1.0, zygomaticus_minor: 0.5, levator_labii_superioris_alaeque_nasi: 1.0, depressor_anguli_oris: 1.0}
 surprise: {frontalis_medialis: 1.0, frontalis_lateralis: 1.0, levator_palpebrae_superioris: 1.0, jaw_rotation: 0.6, depressor_labii_inferioris: 0.3}

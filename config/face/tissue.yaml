@@ -95,6 +95,10 @@ solver:
                                # session 27): the explicit volume force overshot at the soft fascia under the nose and 2
                                # of 100 random settles cycled for ever (period ~300 iterations, 1.5 mm); 0 there: both
                                # at the 2,000 cap, 1: one, 3: 460 and 280 iterations (matrix diagonal: fascia ~30)
+    implicit_volume: true      # volume preservation as a projective-dynamics term of the global step, its weight in the
+                               # matrix (session 28; constraints.py): with the explicit force (volume_rhs) the soft fascia
+                               # overshot and 1 of 100 random settles of the full stability run cycled for ever under the
+                               # nose; implicit 0 of 200 (both runs), the same pushes at a fixed point
     chebyshev_rho: 0.0         # the acceleration kept the constrained settle from converging (.5: 1 of 30 at the cap)
     iterations_per_frame: 4    # video frames, warm-started (replay of the transfer's activations by OpenFace: 4, 6
                                # and 8 read .656, .648 and .653 median r; 13.8 against 27-30 ms a frame at 8)

@@ -4,6 +4,8 @@ import numba
 import numpy as np
 import scipy.sparse as sp
 
+from .tissue_forces import volume_projection_rhs
+
 
 @numba.njit(cache=True, nogil=True)
 def enforce_constraints(x, skull, skull_normal, min_gap, has_skull, eye_centre, eye_radius, eye_node, lid_side, eye_line,
@@ -50,7 +52,7 @@ class ConstraintTerms:
     is itself, so the term only slows the step there and leaves the equilibrium unchanged.  The projections after the solve move a node
     without the elastic terms seeing it, and a settle could cycle between the solve and them for ever."""
 
-    def __init__(self, model, weight, lip_weight, proximal_weight):
+    def __init__(self, model, weight, lip_weight, proximal_weight, implicit_volume):
         n = model.n_surface
         by_layer = lambda mask: np.concatenate([layer * n + np.nonzero(mask)[0] for layer in range(3)])
         self.weight = float(weight)
@@ -86,9 +88,31 @@ class ConstraintTerms:
         u, l, w = self.pair_upper_rows, self.pair_lower_rows, np.full(len(self.pair_upper_rows), self.lip_weight)
         self.pair_matrix = sp.coo_matrix((np.concatenate([w, w, -w, -w]), (np.concatenate([u, l, u, l]),
                                           np.concatenate([u, l, l, u]))), shape=(model.n_free,) * 2).tocsc()
+        # Volume preservation as a projective-dynamics term (tissue_forces.volume_projection_rhs) instead of the
+        # explicit force (volume_rhs): with the force explicit the soft fascia under the nose overshot, and 1 of 100
+        # random settles still went round a cycle for ever with the proximal term.  Each prism's vertical edges are
+        # pulled toward the edges that restore its volume, the weight in the matrix; the weight gives the explicit
+        # force's push (stiffness x relative change / 3 on each node): weight x the edges' change, 4 dV / |n_rest|.
+        self.implicit_volume = bool(implicit_volume)
+        self._prisms, self._rest_volume, self._volume_scale, self._n = model.prisms, model.rest_volume, model.volume_scale, n
+        if self.implicit_volume:
+            r, t = model.rest, model.prisms
+            rest_n = (np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
+                      + np.cross(r[2 * n + t[:, 1]] - r[2 * n + t[:, 0]], r[2 * n + t[:, 2]] - r[2 * n + t[:, 0]]))
+            self.volume_rest_norm = np.linalg.norm(rest_n, axis=1)
+            self.volume_weight = model.volume_stiffness * self.volume_rest_norm / (12.0 * model.volume_scale)
+            edge_weight = np.zeros(n)
+            for k in range(3):
+                np.add.at(edge_weight, t[:, k], self.volume_weight)
+            top, bottom = np.arange(n), 2 * n + np.arange(n)
+            self.pair_matrix = self.pair_matrix + sp.coo_matrix(
+                (np.concatenate([edge_weight, edge_weight, -edge_weight, -edge_weight]),
+                 (np.concatenate([top, bottom, top, bottom]), np.concatenate([top, bottom, bottom, top]))),
+                shape=(model.n_free,) * 2).tocsc()
 
     def add_rhs(self, x, skull, skull_normal, rhs):
-        """rhs += weight x each constrained node's projection (x: the free nodes, skull and skull_normal now)."""
+        """rhs += weight x each constrained node's projection (x: the free nodes, skull and skull_normal now), and
+        the pair, proximal and (implicit_volume) volume terms' right sides."""
         node, normal = self._skull_node, skull_normal[self._skull_node]
         target = x[self.skull_rows]
         height = np.einsum('ij,ij->i', target - skull[node], normal)
@@ -110,6 +134,9 @@ class ConstraintTerms:
         rhs[self.lid_rows] += self.weight * target
 
         rhs[self.proximal_rows] += self.proximal_weight * x[self.proximal_rows]
+        if self.implicit_volume:
+            volume_projection_rhs(x, self._prisms, self._rest_volume, self._volume_scale, self.volume_rest_norm,
+                                  self.volume_weight, self._n, rhs)
 
         difference = x[self.pair_upper_rows] - x[self.pair_lower_rows]
         overlap = np.maximum(self._lip_gap - (x[self._upper, 1] - x[self._lower, 1]), 0.0)

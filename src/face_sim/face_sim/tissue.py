@@ -458,7 +458,8 @@ class FaceModel:
             m = self.muscles
             muscle_rhs(self.x, activation[:N_MUSCLES], m.kind, m.force, m.point, m.pull, m.scale, m.rows,
                         m.nodes, m.weights, self.muscle_layer_share, n, rhs)
-            volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
+            if not (constrained and self._terms.implicit_volume):
+                volume_rhs(self.x, self.prisms, self.rest_volume, self.volume_scale, self.volume_stiffness, n, rhs)
             if constrained:
                 self._terms.add_rhs(self.x, self.skull, self.constraint_normal_now, rhs)
                 x_new = self._terms_system.solve(rhs)
@@ -558,7 +559,8 @@ class FaceModel:
         """The constrained solver's config (solver.constrained); its terms and matrix built at first use."""
         c = self.config['solver']['constrained']
         if self._terms is None:
-            self._terms = ConstraintTerms(self, c['constraint_weight'], c['lip_contact_weight'], c['proximal_weight'])
+            self._terms = ConstraintTerms(self, c['constraint_weight'], c['lip_contact_weight'], c['proximal_weight'],
+                                          c['implicit_volume'])
             self._terms_system = _CholeskySolve(self.matrix + sp.diags(self._terms.diagonal, format='csc')
                                                + self._terms.pair_matrix)
         return c

@@ -162,3 +162,48 @@ def volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
             rhs[fo + v, 0] -= g * nx
             rhs[fo + v, 1] -= g * ny
             rhs[fo + v, 2] -= g * nz
+
+
+
+
+@numba.njit(cache=True, nogil=True)
+def volume_projection_rhs(x, prisms, rest_volume, volume_scale, rest_norm, weight, n_surface, rhs):
+    """Volume preservation as a projective-dynamics term, the implicit form of `volume_rhs`: each prism's
+    three vertical edges (epidermis node minus fascia node) are projected onto edges lengthened by the same s
+    along the prism's present normal, s the thickness that restores its volume at its rest area, and
+    weight x the projected edge goes into the right-hand side; the weight sits in the matrix on each edge's
+    two nodes (ConstraintTerms).  At a fixed point it pushes as `volume_rhs` does; the volume change is bounded
+    as there."""
+    fo = 2 * n_surface
+    for t in range(len(prisms)):
+        a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
+        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
+        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
+        nx = e1y * e2z - e1z * e2y
+        ny = e1z * e2x - e1x * e2z
+        nz = e1x * e2y - e1y * e2x
+        f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
+        f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
+        nx += f1y * f2z - f1z * f2y
+        ny += f1z * f2x - f1x * f2z
+        nz += f1x * f2y - f1y * f2x
+        hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
+        hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
+        hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
+        volume = 0.25 * (nx * hx + ny * hy + nz * hz)
+        norm = max(np.sqrt(nx * nx + ny * ny + nz * nz), 1e-12)
+        # volume = |n| / 4 x the mean edge along n, so lengthening every edge by s adds |n| s / 4; s is taken at
+        # the rest |n| (with the present |n| a settle's target moved with the area, and 3 of 100 settles cycled)
+        change = min(max(rest_volume[t] - volume, -volume_scale[t]), volume_scale[t])
+        s = 4.0 * change / rest_norm[t] / norm
+        w = weight[t]
+        for v in (a, b, c):
+            px = x[v, 0] - x[fo + v, 0] + s * nx
+            py = x[v, 1] - x[fo + v, 1] + s * ny
+            pz = x[v, 2] - x[fo + v, 2] + s * nz
+            rhs[v, 0] += w * px
+            rhs[v, 1] += w * py
+            rhs[v, 2] += w * pz
+            rhs[fo + v, 0] -= w * px
+            rhs[fo + v, 1] -= w * py
+            rhs[fo + v, 2] -= w * pz
