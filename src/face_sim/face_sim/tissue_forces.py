@@ -131,6 +131,26 @@ def muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weig
             rhs[i, 2] += g * pz
 
 
+@numba.njit(cache=True, nogil=True, inline='always')
+def prism_normal_and_volume(x, a, b, c, fo):
+    """The prism over surface triangle (a, b, c), epidermis node v to fascia node fo + v: its two triangles'
+    area vectors (twice their areas) summed, n, and its volume n . (mean vertical edge) / 4."""
+    e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
+    e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
+    nx = e1y * e2z - e1z * e2y
+    ny = e1z * e2x - e1x * e2z
+    nz = e1x * e2y - e1y * e2x
+    f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
+    f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
+    nx += f1y * f2z - f1z * f2y
+    ny += f1z * f2x - f1x * f2z
+    nz += f1x * f2y - f1y * f2x
+    hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
+    hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
+    hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
+    return nx, ny, nz, 0.25 * (nx * hx + ny * hy + nz * hz)
+
+
 @numba.njit(cache=True, nogil=True)
 def volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
     """Volume preservation: each prism (a surface triangle from epidermis down to fascia) whose volume
@@ -138,20 +158,7 @@ def volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
     fo = 2 * n_surface
     for t in range(len(prisms)):
         a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
-        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
-        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
-        nx = e1y * e2z - e1z * e2y
-        ny = e1z * e2x - e1x * e2z
-        nz = e1x * e2y - e1y * e2x
-        f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
-        f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
-        nx += f1y * f2z - f1z * f2y
-        ny += f1z * f2x - f1x * f2z
-        nz += f1x * f2y - f1y * f2x
-        hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
-        hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
-        hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
-        volume = 0.25 * (nx * hx + ny * hy + nz * hz)
+        nx, ny, nz, volume = prism_normal_and_volume(x, a, b, c, fo)
         norm = np.sqrt(nx * nx + ny * ny + nz * nz)
         # relative volume change, bounded so a badly distorted prism cannot blow up
         g = stiffness * min(max((rest_volume[t] - volume) / volume_scale[t], -1.0), 1.0) / max(norm, 1e-12) / 3.0
@@ -162,8 +169,6 @@ def volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
             rhs[fo + v, 0] -= g * nx
             rhs[fo + v, 1] -= g * ny
             rhs[fo + v, 2] -= g * nz
-
-
 
 
 @numba.njit(cache=True, nogil=True)
@@ -177,20 +182,7 @@ def volume_projection_rhs(x, prisms, rest_volume, volume_scale, rest_norm, weigh
     fo = 2 * n_surface
     for t in range(len(prisms)):
         a, b, c = prisms[t, 0], prisms[t, 1], prisms[t, 2]
-        e1x, e1y, e1z = x[b, 0] - x[a, 0], x[b, 1] - x[a, 1], x[b, 2] - x[a, 2]
-        e2x, e2y, e2z = x[c, 0] - x[a, 0], x[c, 1] - x[a, 1], x[c, 2] - x[a, 2]
-        nx = e1y * e2z - e1z * e2y
-        ny = e1z * e2x - e1x * e2z
-        nz = e1x * e2y - e1y * e2x
-        f1x, f1y, f1z = x[fo + b, 0] - x[fo + a, 0], x[fo + b, 1] - x[fo + a, 1], x[fo + b, 2] - x[fo + a, 2]
-        f2x, f2y, f2z = x[fo + c, 0] - x[fo + a, 0], x[fo + c, 1] - x[fo + a, 1], x[fo + c, 2] - x[fo + a, 2]
-        nx += f1y * f2z - f1z * f2y
-        ny += f1z * f2x - f1x * f2z
-        nz += f1x * f2y - f1y * f2x
-        hx = (x[a, 0] + x[b, 0] + x[c, 0] - x[fo + a, 0] - x[fo + b, 0] - x[fo + c, 0]) / 3.0
-        hy = (x[a, 1] + x[b, 1] + x[c, 1] - x[fo + a, 1] - x[fo + b, 1] - x[fo + c, 1]) / 3.0
-        hz = (x[a, 2] + x[b, 2] + x[c, 2] - x[fo + a, 2] - x[fo + b, 2] - x[fo + c, 2]) / 3.0
-        volume = 0.25 * (nx * hx + ny * hy + nz * hz)
+        nx, ny, nz, volume = prism_normal_and_volume(x, a, b, c, fo)
         norm = max(np.sqrt(nx * nx + ny * ny + nz * nz), 1e-12)
         # volume = |n| / 4 x the mean edge along n, so lengthening every edge by s adds |n| s / 4; s is taken at
         # the rest |n| (with the present |n| a settle's target moved with the area, and 3 of 100 settles cycled)
