@@ -43,6 +43,13 @@ def enforce_constraints(x, skull, skull_normal, min_gap, has_skull, eye_centre, 
                     x[v, 2] = eye_centre[e, 2] + dz * s
 
 
+def _pair_matrix(first, second, weight, size):
+    """The matrix of the pair terms sum weight * |x_first - x_second - d|^2 (size x size, csc)."""
+    return sp.coo_matrix((np.concatenate([weight, weight, -weight, -weight]),
+                          (np.concatenate([first, second, first, second]), np.concatenate([first, second, second, first]))),
+                         shape=(size, size)).tocsc()
+
+
 class ConstraintTerms:
     """The constraints of `enforce_constraints` as projective-dynamics terms of the global step (Bouaziz et
     al. 2014), for the constrained solver (tissue.yaml `solver.step_solver` / `settle_solver`): each
@@ -85,9 +92,8 @@ class ConstraintTerms:
         self.pair_upper_rows = np.concatenate([layer * n + self._upper for layer in range(3)])
         self.pair_lower_rows = np.concatenate([layer * n + self._lower for layer in range(3)])
         self.lip_weight = float(lip_weight)
-        u, l, w = self.pair_upper_rows, self.pair_lower_rows, np.full(len(self.pair_upper_rows), self.lip_weight)
-        self.pair_matrix = sp.coo_matrix((np.concatenate([w, w, -w, -w]), (np.concatenate([u, l, u, l]),
-                                          np.concatenate([u, l, l, u]))), shape=(model.n_free,) * 2).tocsc()
+        self.pair_matrix = _pair_matrix(self.pair_upper_rows, self.pair_lower_rows,
+                                        np.full(len(self.pair_upper_rows), self.lip_weight), model.n_free)
         # Volume preservation as a projective-dynamics term (tissue_forces.volume_projection_rhs) instead of the
         # explicit force (volume_rhs): with the force explicit the soft fascia under the nose overshot, and 1 of 100
         # random settles still went round a cycle for ever with the proximal term.  Each prism's vertical edges are
@@ -96,19 +102,13 @@ class ConstraintTerms:
         self.implicit_volume = bool(implicit_volume)
         self._prisms, self._rest_volume, self._volume_scale, self._n = model.prisms, model.rest_volume, model.volume_scale, n
         if self.implicit_volume:
-            r, t = model.rest, model.prisms
-            rest_n = (np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
-                      + np.cross(r[2 * n + t[:, 1]] - r[2 * n + t[:, 0]], r[2 * n + t[:, 2]] - r[2 * n + t[:, 0]]))
-            self.volume_rest_norm = np.linalg.norm(rest_n, axis=1)
+            self.volume_rest_norm = model.rest_prism_norm
             self.volume_weight = model.volume_stiffness * self.volume_rest_norm / (12.0 * model.volume_scale)
             edge_weight = np.zeros(n)
             for k in range(3):
-                np.add.at(edge_weight, t[:, k], self.volume_weight)
-            top, bottom = np.arange(n), 2 * n + np.arange(n)
-            self.pair_matrix = self.pair_matrix + sp.coo_matrix(
-                (np.concatenate([edge_weight, edge_weight, -edge_weight, -edge_weight]),
-                 (np.concatenate([top, bottom, top, bottom]), np.concatenate([top, bottom, bottom, top]))),
-                shape=(model.n_free,) * 2).tocsc()
+                np.add.at(edge_weight, model.prisms[:, k], self.volume_weight)
+            self.pair_matrix = self.pair_matrix + _pair_matrix(np.arange(n), 2 * n + np.arange(n), edge_weight,
+                                                               model.n_free)
 
     def add_rhs(self, x, skull, skull_normal, rhs):
         """rhs += weight x each constrained node's projection (x: the free nodes, skull and skull_normal now), and

@@ -131,6 +131,7 @@ class FaceModel:
         ne = np.cross(r[t[:, 1]] - r[t[:, 0]], r[t[:, 2]] - r[t[:, 0]])
         nf = np.cross(r[2 * n + t[:, 1]] - r[2 * n + t[:, 0]], r[2 * n + t[:, 2]] - r[2 * n + t[:, 0]])
         self.rest_prism_rate = 0.5 * np.einsum('td,td->t', ne + nf, self.rest_triangle_normals)
+        self.rest_prism_norm = np.linalg.norm(ne + nf, axis=1)     # |summed area vectors| of each prism's triangles
         # each layer's triangles with their own rest shapes (same tangent frames as the epidermis)
         self.layer_triangles, self.layer_rest_2d, self.layer_rest_area = [], [], []
         tri = self.triangles

@@ -132,6 +132,17 @@ def muscle_rhs(x, activation, kind, force, point, pull, scale, rows, nodes, weig
 
 
 @numba.njit(cache=True, nogil=True, inline='always')
+def push_apart(rhs, top, bottom, fx, fy, fz):
+    """rhs[top] += f, rhs[bottom] -= f: a push along a prism's vertical edge, epidermis node up, fascia node down."""
+    rhs[top, 0] += fx
+    rhs[top, 1] += fy
+    rhs[top, 2] += fz
+    rhs[bottom, 0] -= fx
+    rhs[bottom, 1] -= fy
+    rhs[bottom, 2] -= fz
+
+
+@numba.njit(cache=True, nogil=True, inline='always')
 def prism_normal_and_volume(x, a, b, c, fo):
     """The prism over surface triangle (a, b, c), epidermis node v to fascia node fo + v: its two triangles'
     area vectors (twice their areas) summed, n, and its volume n . (mean vertical edge) / 4."""
@@ -163,12 +174,7 @@ def volume_rhs(x, prisms, rest_volume, volume_scale, stiffness, n_surface, rhs):
         # relative volume change, bounded so a badly distorted prism cannot blow up
         g = stiffness * min(max((rest_volume[t] - volume) / volume_scale[t], -1.0), 1.0) / max(norm, 1e-12) / 3.0
         for v in (a, b, c):
-            rhs[v, 0] += g * nx
-            rhs[v, 1] += g * ny
-            rhs[v, 2] += g * nz
-            rhs[fo + v, 0] -= g * nx
-            rhs[fo + v, 1] -= g * ny
-            rhs[fo + v, 2] -= g * nz
+            push_apart(rhs, v, fo + v, g * nx, g * ny, g * nz)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -190,12 +196,5 @@ def volume_projection_rhs(x, prisms, rest_volume, volume_scale, rest_norm, weigh
         s = 4.0 * change / rest_norm[t] / norm
         w = weight[t]
         for v in (a, b, c):
-            px = x[v, 0] - x[fo + v, 0] + s * nx
-            py = x[v, 1] - x[fo + v, 1] + s * ny
-            pz = x[v, 2] - x[fo + v, 2] + s * nz
-            rhs[v, 0] += w * px
-            rhs[v, 1] += w * py
-            rhs[v, 2] += w * pz
-            rhs[fo + v, 0] -= w * px
-            rhs[fo + v, 1] -= w * py
-            rhs[fo + v, 2] -= w * pz
+            push_apart(rhs, v, fo + v, w * (x[v, 0] - x[fo + v, 0] + s * nx), w * (x[v, 1] - x[fo + v, 1] + s * ny),
+                       w * (x[v, 2] - x[fo + v, 2] + s * nz))
